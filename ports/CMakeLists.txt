@@ -1,0 +1,8 @@
+# Everything that touches an operating system. runtime/ never depends on this.
+add_library(flipnet_port_linux STATIC
+  linux/file_bytes.cc
+  linux/loaded_policy.cc
+)
+target_include_directories(flipnet_port_linux PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_port_linux PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
+target_link_libraries(flipnet_port_linux PUBLIC flipnet_runtime)

@@ -1,0 +1,20 @@
+# The runtime: C++17, no exceptions, no RTTI, no OS header, no heap after init.
+add_library(flipnet_runtime STATIC
+  status.cc
+  crc32.cc
+  blob_view.cc
+  model.cc
+  activation.cc
+  dense_layer.cc
+  real_fft.cc
+  spectral_window.cc
+  temporal_window.cc
+  input_stage.cc
+  lipschitz_head.cc
+  policy.cc
+)
+target_include_directories(flipnet_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
+# Eigen must never allocate on the control path; in debug builds it asserts if it tries.
+target_compile_definitions(flipnet_runtime PUBLIC EIGEN_MPL2_ONLY EIGEN_NO_AUTOMATIC_RESIZING)
+target_link_libraries(flipnet_runtime PUBLIC Eigen3::Eigen kissfft::kissfft-float)

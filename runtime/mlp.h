@@ -1,0 +1,23 @@
+// A chain of dense layers evaluated through two ping-pong buffers, each as wide as the widest
+// layer, so an MLP of any depth needs 2 * width floats of scratch.
+#pragma once
+
+#include <cstdint>
+
+#include "runtime/dense_layer.h"
+
+namespace flipnet {
+
+// Runs layers[0..count) on `in`; returns the buffer (ping or pong) holding the output.
+inline const float* run_mlp(const DenseLayer* layers, uint32_t count, const float* in, float* ping,
+                            float* pong) {
+  const float* current = in;
+  for (uint32_t j = 0; j < count; ++j) {
+    float* out = (j % 2 == 0) ? ping : pong;
+    layers[j].forward(current, out);
+    current = out;
+  }
+  return current;
+}
+
+}  // namespace flipnet

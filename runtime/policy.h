@@ -1,0 +1,60 @@
+// Model -> step -> action. A Policy is the streaming state of one model: the observation window,
+// cached spectra and scratch, all carved out of one caller-provided arena at init. After init,
+// step() allocates nothing, throws nothing, takes no lock and calls no OS; every step costs the
+// same.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "runtime/arena.h"
+#include "runtime/lipschitz_head.h"
+#include "runtime/model.h"
+#include "runtime/spectral_window.h"
+#include "runtime/span.h"
+#include "runtime/status.h"
+#include "runtime/temporal_window.h"
+
+namespace flipnet {
+
+class Policy {
+ public:
+  // Arena bytes init() needs for this model; 0 if the model cannot run (bad FFT length).
+  static size_t arena_bytes(const Model& model);
+
+  // Binds the model (which must outlive the policy) and carves `arena` (16-byte aligned, at
+  // least arena_bytes(model)). The arena must outlive the policy and not be shared.
+  Status init(const Model& model, MutableByteSpan arena);
+
+  // Forget all history: the next step is the first since start.
+  void reset();
+
+  // Takes the newest observation (obs_dim values) and writes action_dim values to `action`.
+  // A non-finite observation changes nothing and returns kNonFiniteInput. A non-finite result
+  // returns kNonFiniteOutput and leaves `action` unchanged (the observation stays in the window:
+  // it is real history).
+  Status step(const float* observation, float* action);
+
+  // Feeds the blob's self-test observations from a reset state, compares the last action with
+  // the exporter's within the blob's tolerance, then resets. kSelfTestMissing if there is none.
+  Status run_self_test(float* worst_error_out = nullptr);
+
+  const Model* model() const { return model_; }
+  uint64_t steps_since_reset() const { return steps_; }
+
+ private:
+  Status carve(const Model& model, Arena& arena);
+
+  const Model* model_ = nullptr;
+  SpectralWindow spectral_;
+  TemporalWindow temporal_;
+  LipschitzHead lipschitz_;
+  float* input_ = nullptr;   // network input, obs_dim
+  float* row_ = nullptr;     // normalized / filtered row, obs_dim
+  float* ping_ = nullptr;    // MLP scratch, widest layer
+  float* pong_ = nullptr;
+  float* result_ = nullptr;  // action before it is known to be finite
+  uint64_t steps_ = 0;
+};
+
+}  // namespace flipnet

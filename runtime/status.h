@@ -1,0 +1,76 @@
+// The one error type of the runtime: a code, a static text naming where it happened, and an index
+// (a section, tensor or layer number) so a message can point at the exact place. No allocation.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace flipnet {
+
+enum class ErrorCode : uint16_t {
+  kOk = 0,
+  // Blob container.
+  kBlobTooSmall,
+  kBlobMisaligned,
+  kBadMagic,
+  kUnsupportedVersion,
+  kWrongByteOrder,
+  kSizeMismatch,
+  kCrcMismatch,
+  kSectionOutOfBounds,
+  kSectionMisaligned,
+  kSectionOverlap,
+  kSectionMissing,
+  kSectionDuplicate,
+  kUnknownSection,
+  // Model description.
+  kUnknownEnumValue,
+  kBadDimension,
+  kShapeMismatch,
+  kTensorOutOfBounds,
+  kTensorMisaligned,
+  kTensorMissing,
+  kTensorDuplicate,
+  kNonFiniteWeight,
+  kTooManyLayers,
+  // Init and stepping.
+  kArenaTooSmall,
+  kArenaMisaligned,
+  kNotInitialized,
+  kBadArgument,
+  kNonFiniteInput,
+  kNonFiniteOutput,
+  kSelfTestMissing,
+  kSelfTestFailed,
+  kFftUnsupported,
+};
+
+// Text for a code, e.g. "CRC mismatch: blob is corrupted". Never null.
+const char* error_message(ErrorCode code);
+
+struct Status {
+  ErrorCode code = ErrorCode::kOk;
+  const char* where = "";  // static text, e.g. "tensor directory"
+  uint32_t index = 0;      // which entry `where` refers to, when has_index
+  bool has_index = false;
+
+  constexpr bool ok() const { return code == ErrorCode::kOk; }
+
+  static constexpr Status Ok() { return Status{}; }
+  static constexpr Status Error(ErrorCode c, const char* w) { return Status{c, w, 0, false}; }
+  static constexpr Status Error(ErrorCode c, const char* w, uint32_t i) {
+    return Status{c, w, i, true};
+  }
+};
+
+// Writes "message (where #index)" into buffer (always NUL-terminated); returns buffer.
+const char* format_status(const Status& status, char* buffer, size_t buffer_size);
+
+// Propagates a non-ok Status to the caller, the runtime's replacement for exceptions.
+#define FLIPNET_RETURN_IF_ERROR(expression)          \
+  do {                                               \
+    const ::flipnet::Status status_ = (expression);  \
+    if (!status_.ok()) return status_;               \
+  } while (false)
+
+}  // namespace flipnet

@@ -1,0 +1,11 @@
+add_executable(test_runtime
+  test_main.cc
+  test_crc32_check_value.cc
+  test_activation_matches_pytorch_definitions.cc
+  test_window_ring_order_and_padding.cc
+  test_real_fft.cc
+)
+target_compile_options(test_runtime PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_allocation_counter Catch2::Catch2)
+catch_discover_tests(test_runtime)

@@ -1,0 +1,17 @@
+// Activation names as the command line and GOPS config.json spell them, and back.
+#pragma once
+
+#include <string>
+
+#include "runtime/blob_format.h"
+
+namespace flipnet::tools {
+
+// relu leaky_relu elu selu gelu silu tanh sigmoid softplus identity, and GOPS 'linear' for
+// identity (case-insensitive). Throws ToolError naming `what` (e.g. "--activation") otherwise.
+blob::Activation parse_activation(const std::string& name, const std::string& what);
+
+// The canonical command-line name ("identity" for kIdentity).
+const char* activation_flag_name(blob::Activation activation);
+
+}  // namespace flipnet::tools

@@ -1,0 +1,28 @@
+# Checkpoint readers of the host exporter: torch.save zips, safetensors, GOPS run folders.
+# Host-only code, so exceptions (ToolError) are allowed here.
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
+if(NOT TARGET libzip::zip)
+  find_package(libzip REQUIRED)
+endif()
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the checkpoint read
+
+add_library(flipnet_checkpoint STATIC
+  checkpoint_format.cc
+  checkpoint_reader.cc
+  element_type.cc
+  file_bytes.cc
+  gops_run.cc
+  pickle_machine.cc
+  safetensors_file.cc
+  sha256_hex.cc
+  tensor_shape.cc
+  torch_checkpoint.cc
+  zip_archive.cc
+)
+target_include_directories(flipnet_checkpoint PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_checkpoint PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet_checkpoint
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE libzip::zip OpenSSL::Crypto)

@@ -1,0 +1,45 @@
+#include "tools/export/checkpoint/checkpoint_reader.h"
+
+#include <filesystem>
+
+#include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/checkpoint_format.h"
+#include "tools/export/checkpoint/file_bytes.h"
+#include "tools/export/checkpoint/safetensors_file.h"
+#include "tools/export/checkpoint/sha256_hex.h"
+#include "tools/export/checkpoint/torch_checkpoint.h"
+
+namespace flipnet::tools {
+
+CheckpointSource read_checkpoint(const std::string& path_or_run_dir,
+                                 const std::string& gops_iteration_file) {
+  CheckpointSource source;
+  source.path = path_or_run_dir;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path_or_run_dir, ec)) {
+    GopsRun run = read_gops_run(path_or_run_dir, gops_iteration_file);
+    source.format = "gops-run";
+    source.sha256 = sha256_hex(run.checkpoint_bytes);
+    source.tensors = std::move(run.tensors);
+    source.gops = std::move(run.config);
+    return source;
+  }
+  if (!gops_iteration_file.empty()) {
+    throw ToolError(path_or_run_dir + ": a GOPS iteration file ('" + gops_iteration_file +
+                    "') can only be chosen for a GOPS run folder, and this is not a folder");
+  }
+  const std::vector<uint8_t> bytes = read_file_bytes(path_or_run_dir);
+  const CheckpointFormat format = detect_checkpoint_format(bytes);
+  refuse_unreadable_format(format, bytes, path_or_run_dir);
+  if (format == CheckpointFormat::kTorchZip) {
+    source.format = "torch-zip";
+    source.tensors = read_torch_zip(bytes, path_or_run_dir);
+  } else {
+    source.format = "safetensors";
+    source.tensors = read_safetensors(bytes, path_or_run_dir);
+  }
+  source.sha256 = sha256_hex(bytes);
+  return source;
+}
+
+}  // namespace flipnet::tools

@@ -1,0 +1,594 @@
+#include "tools/export/checkpoint/pickle_machine.h"
+
+#include <cstring>
+
+#include "tools/common/tool_error.h"
+
+namespace flipnet::tools {
+namespace {
+
+using Kind = PickleValue::Kind;
+
+const char kAllowedGlobals[] =
+    "allowed: collections OrderedDict, torch._utils _rebuild_tensor_v2, torch._utils "
+    "_rebuild_parameter, torch._utils _rebuild_parameter_with_state, torch <Type>Storage";
+
+std::string hex(uint64_t value) {
+  static const char kDigits[] = "0123456789abcdef";
+  std::string out;
+  do {
+    out.insert(out.begin(), kDigits[value & 0xf]);
+    value >>= 4;
+  } while (value != 0);
+  return "0x" + out;
+}
+
+bool valid_utf8(const uint8_t* p, size_t n) {
+  size_t i = 0;
+  while (i < n) {
+    const uint8_t c = p[i];
+    size_t extra;
+    uint32_t code;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xe0) == 0xc0) {
+      extra = 1;
+      code = c & 0x1f;
+    } else if ((c & 0xf0) == 0xe0) {
+      extra = 2;
+      code = c & 0x0f;
+    } else if ((c & 0xf8) == 0xf0) {
+      extra = 3;
+      code = c & 0x07;
+    } else {
+      return false;
+    }
+    if (n - i <= extra) return false;
+    for (size_t k = 1; k <= extra; ++k) {
+      if ((p[i + k] & 0xc0) != 0x80) return false;
+      code = (code << 6) | (p[i + k] & 0x3f);
+    }
+    static const uint32_t kMinimum[] = {0, 0x80, 0x800, 0x10000};
+    if (code < kMinimum[extra] || code > 0x10ffff) return false;
+    // Python's 'surrogatepass' lets surrogates through; they are never valid names here.
+    if (code >= 0xd800 && code <= 0xdfff) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
+// Why a refused GLOBAL is there, when it is recognisable.
+std::string refusal_hint(const std::string& module, const std::string& name) {
+  if (module == "torch" && name == "UntypedStorage") {
+    return "; untyped storages (float8 and other types without a torch.<Type>Storage class) "
+           "cannot be read — convert the tensors to float32 before saving";
+  }
+  if (module == "torch._utils" && name == "_rebuild_tensor_v3") {
+    return "; this tensor type (float8 or newer) cannot be read — convert the tensors to float32 "
+           "before saving";
+  }
+  if ((module == "torch._utils" && name.find("qtensor") != std::string::npos) ||
+      (module == "torch" && name.rfind("Q", 0) == 0 && name.find("Storage") != std::string::npos)) {
+    return "; quantized tensors are not supported — save the float model's state_dict()";
+  }
+  if (module.rfind("numpy", 0) == 0) {
+    return "; numpy arrays are not supported — store torch tensors in the state dict";
+  }
+  const bool class_like = !name.empty() && name[0] >= 'A' && name[0] <= 'Z';
+  if (module.rfind("torch.nn", 0) == 0 || module == "__main__" || class_like) {
+    return "; this looks like torch.save(model) of a whole module, which refers to its Python "
+           "classes — save model.state_dict() instead: torch.save(model.state_dict(), path)";
+  }
+  return "";
+}
+
+}  // namespace
+
+const char* pickle_kind_name(Kind kind) {
+  switch (kind) {
+    case Kind::kNone: return "None";
+    case Kind::kBool: return "bool";
+    case Kind::kInt: return "int";
+    case Kind::kFloat: return "float";
+    case Kind::kString: return "str";
+    case Kind::kTuple: return "tuple";
+    case Kind::kList: return "list";
+    case Kind::kDict: return "dict";
+    case Kind::kOrderedDict: return "OrderedDict";
+    case Kind::kGlobal: return "callable";
+    case Kind::kStorage: return "storage";
+    case Kind::kTensor: return "tensor";
+  }
+  return "?";
+}
+
+std::string printable(const std::string& text, size_t max_length) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max_length) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f && c != '\'' && c != '\\') {
+      out += static_cast<char>(c);
+    } else if (c >= 0x80) {
+      out += static_cast<char>(c);  // UTF-8 was validated where it came from a pickle
+    } else {
+      static const char kDigits[] = "0123456789abcdef";
+      out += "\\x";
+      out += kDigits[c >> 4];
+      out += kDigits[c & 0xf];
+    }
+  }
+  return out;
+}
+
+class PickleMachine {
+ public:
+  PickleMachine(const uint8_t* data, size_t size, const std::string& where,
+                const PickleLimits& limits)
+      : data_(data), size_(size), where_(where), limits_(limits) {}
+
+  PickleTree run();
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw ToolError(where_ + " offset " + hex(op_offset_) + ": " + message);
+  }
+
+  // --- input ---
+  const uint8_t* take(size_t n, const char* what) {
+    if (n > size_ - pos_) {
+      fail(std::string("truncated: ") + what + " needs " + std::to_string(n) + " bytes, " +
+           std::to_string(size_ - pos_) + " left");
+    }
+    const uint8_t* p = data_ + pos_;
+    pos_ += n;
+    return p;
+  }
+  uint64_t read_le(size_t n, const char* what) {
+    const uint8_t* p = take(n, what);
+    uint64_t v = 0;
+    for (size_t i = 0; i < n; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
+    return v;
+  }
+  std::string read_text(uint64_t length, const char* what) {
+    if (length > size_ - pos_) {
+      fail(std::string("truncated: ") + what + " of " + std::to_string(length) +
+           " bytes, only " + std::to_string(size_ - pos_) + " left");
+    }
+    const uint8_t* p = take(static_cast<size_t>(length), what);
+    if (!valid_utf8(p, static_cast<size_t>(length))) fail(std::string(what) + " is not UTF-8");
+    return std::string(reinterpret_cast<const char*>(p), static_cast<size_t>(length));
+  }
+  // GLOBAL's "module\n" and "name\n".
+  std::string read_line(const char* what) {
+    const uint8_t* start = data_ + pos_;
+    const void* newline = std::memchr(start, '\n', size_ - pos_);
+    if (newline == nullptr) fail(std::string("truncated: ") + what + " has no newline");
+    const size_t length = static_cast<size_t>(static_cast<const uint8_t*>(newline) - start);
+    std::string line = read_text(length, what);
+    ++pos_;
+    return line;
+  }
+
+  // --- values ---
+  PickleValue* make(Kind kind) {
+    if (tree_.nodes_.size() >= limits_.max_values) {
+      fail("more than " + std::to_string(limits_.max_values) + " values; not a state dict");
+    }
+    tree_.nodes_.push_back(std::make_unique<PickleValue>());
+    PickleValue* value = tree_.nodes_.back().get();
+    value->kind = kind;
+    if (kind == Kind::kDict || kind == Kind::kOrderedDict) {
+      value->dict = std::make_unique<PickleValue::DictData>();
+    }
+    return value;
+  }
+  PickleValue* make_int(int64_t v) {
+    PickleValue* value = make(Kind::kInt);
+    value->integer = v;
+    return value;
+  }
+
+  // --- stack ---
+  void push(PickleValue* value) {
+    if (stack_.size() >= limits_.max_stack) {
+      fail("pickle stack deeper than " + std::to_string(limits_.max_stack));
+    }
+    stack_.push_back(value);
+  }
+  size_t stack_floor() const { return marks_.empty() ? 0 : marks_.back(); }
+  PickleValue* pop(const char* op) {
+    if (stack_.size() <= stack_floor()) fail(std::string(op) + " on an empty stack");
+    PickleValue* value = stack_.back();
+    stack_.pop_back();
+    return value;
+  }
+  PickleValue* top(const char* op) {
+    if (stack_.size() <= stack_floor()) fail(std::string(op) + " on an empty stack");
+    return stack_.back();
+  }
+  std::vector<PickleValue*> pop_to_mark(const char* op) {
+    if (marks_.empty()) fail(std::string(op) + " without a MARK");
+    const size_t mark = marks_.back();
+    marks_.pop_back();
+    std::vector<PickleValue*> items(stack_.begin() + static_cast<std::ptrdiff_t>(mark),
+                                    stack_.end());
+    stack_.resize(mark);
+    return items;
+  }
+  PickleValue* make_tuple(std::vector<PickleValue*> items) {
+    PickleValue* tuple = make(Kind::kTuple);
+    tuple->items.assign(items.begin(), items.end());
+    return tuple;
+  }
+
+  // --- memo ---
+  void memo_put(uint64_t index, PickleValue* value) {
+    if (memo_.size() >= limits_.max_memo && memo_.count(index) == 0) {
+      fail("memo larger than " + std::to_string(limits_.max_memo) + " entries");
+    }
+    memo_[index] = value;
+  }
+  PickleValue* memo_get(uint64_t index) {
+    const auto it = memo_.find(index);
+    if (it == memo_.end()) fail("memo entry " + std::to_string(index) + " was never stored");
+    return it->second;
+  }
+
+  void op_global(const std::string& module, const std::string& name);
+  void op_reduce(const char* op);
+  void op_persistent_id();
+  void set_item(PickleValue* dict, PickleValue* key, PickleValue* value);
+  PickleValue* rebuild_tensor(const PickleValue& args);
+  std::string canonical_key(const PickleValue& key);
+
+  const uint8_t* data_;
+  size_t size_;
+  std::string where_;
+  PickleLimits limits_;
+  size_t pos_ = 0;
+  size_t op_offset_ = 0;
+  PickleTree tree_;
+  std::vector<PickleValue*> stack_;
+  std::vector<size_t> marks_;
+  std::unordered_map<uint64_t, PickleValue*> memo_;
+};
+
+void PickleMachine::op_global(const std::string& module, const std::string& name) {
+  const bool allowed =
+      (module == "collections" && name == "OrderedDict") ||
+      (module == "torch._utils" &&
+       (name == "_rebuild_tensor_v2" || name == "_rebuild_parameter" ||
+        name == "_rebuild_parameter_with_state")) ||
+      (module == "torch" && storage_class_type(name).has_value());
+  if (!allowed) {
+    fail("pickle GLOBAL '" + printable(module) + " " + printable(name) + "' is not allowed (" +
+         kAllowedGlobals + ")" + refusal_hint(module, name));
+  }
+  PickleValue* global = make(Kind::kGlobal);
+  global->module = module;
+  global->text = name;
+  push(global);
+}
+
+std::string PickleMachine::canonical_key(const PickleValue& key) {
+  switch (key.kind) {
+    case Kind::kString: return "s" + key.text;
+    case Kind::kInt: return "i" + std::to_string(key.integer);
+    case Kind::kBool: return key.boolean ? "i1" : "i0";  // Python: True == 1
+    case Kind::kNone: return "n";
+    default: fail(std::string("dict key of type ") + pickle_kind_name(key.kind) +
+                  " is not supported");
+  }
+}
+
+void PickleMachine::set_item(PickleValue* dict, PickleValue* key, PickleValue* value) {
+  if (!dict->is_dict()) {
+    fail(std::string("SETITEM on a ") + pickle_kind_name(dict->kind) + ", not a dict");
+  }
+  auto& data = *dict->dict;
+  const auto [it, inserted] = data.index.emplace(canonical_key(*key), data.entries.size());
+  if (inserted) {
+    data.entries.emplace_back(key, value);
+  } else {
+    data.entries[it->second].second = value;  // as Python: a repeated key keeps the last value
+  }
+}
+
+PickleValue* PickleMachine::rebuild_tensor(const PickleValue& args) {
+  if (args.items.size() != 6 && args.items.size() != 7) {
+    fail("_rebuild_tensor_v2 takes 6 or 7 arguments, got " + std::to_string(args.items.size()));
+  }
+  const PickleValue& storage = *args.items[0];
+  const PickleValue& offset = *args.items[1];
+  const PickleValue& size = *args.items[2];
+  const PickleValue& stride = *args.items[3];
+  const PickleValue& requires_grad = *args.items[4];
+  const PickleValue& hooks = *args.items[5];
+  if (storage.kind != Kind::kStorage) {
+    fail(std::string("_rebuild_tensor_v2 argument 1 is a ") + pickle_kind_name(storage.kind) +
+         ", not a storage");
+  }
+  if (offset.kind != Kind::kInt) fail("_rebuild_tensor_v2 storage_offset is not an int");
+  auto int_tuple = [&](const PickleValue& v, const char* what) {
+    if (v.kind != Kind::kTuple) fail(std::string("_rebuild_tensor_v2 ") + what + " is not a tuple");
+    std::vector<int64_t> out;
+    for (const PickleValue* item : v.items) {
+      if (item->kind != Kind::kInt) {
+        fail(std::string("_rebuild_tensor_v2 ") + what + " holds a non-int");
+      }
+      out.push_back(item->integer);
+    }
+    return out;
+  };
+  auto tensor = std::make_unique<TensorRef>();
+  tensor->storage = &storage;
+  tensor->storage_offset = offset.integer;
+  tensor->size = int_tuple(size, "size");
+  tensor->stride = int_tuple(stride, "stride");
+  tensor->pickle_offset = op_offset_;
+  if (tensor->size.size() != tensor->stride.size()) {
+    fail("_rebuild_tensor_v2 size has " + std::to_string(tensor->size.size()) +
+         " dimensions but stride has " + std::to_string(tensor->stride.size()));
+  }
+  if (requires_grad.kind != Kind::kBool) fail("_rebuild_tensor_v2 requires_grad is not a bool");
+  if (!hooks.is_dict()) fail("_rebuild_tensor_v2 backward_hooks is not an OrderedDict");
+  if (args.items.size() == 7) {
+    const PickleValue& metadata = *args.items[6];
+    const bool empty = metadata.kind == Kind::kNone ||
+                       (metadata.is_dict() && metadata.dict->entries.empty());
+    if (!empty) {
+      fail("_rebuild_tensor_v2 tensor metadata (conjugate/negative bits) is not supported; call "
+           "resolve_conj()/resolve_neg() before saving");
+    }
+  }
+  PickleValue* value = make(Kind::kTensor);
+  value->tensor = std::move(tensor);
+  return value;
+}
+
+void PickleMachine::op_reduce(const char* op) {
+  PickleValue* args = pop(op);
+  PickleValue* callable = pop(op);
+  if (callable->kind != Kind::kGlobal) {
+    fail(std::string(op) + " calls a " + pickle_kind_name(callable->kind) + ", not a callable");
+  }
+  if (args->kind != Kind::kTuple) fail(std::string(op) + " arguments are not a tuple");
+  const std::string& name = callable->text;
+  if (name == "OrderedDict") {
+    if (!args->items.empty()) fail("OrderedDict() with arguments is not supported");
+    push(make(Kind::kOrderedDict));
+  } else if (name == "_rebuild_tensor_v2") {
+    push(rebuild_tensor(*args));
+  } else if (name == "_rebuild_parameter" || name == "_rebuild_parameter_with_state") {
+    // A Parameter is its tensor here; requires_grad and hooks do not matter for export.
+    const size_t expected = name == "_rebuild_parameter" ? 3 : 4;
+    if (args->items.size() != expected) {
+      fail(name + " takes " + std::to_string(expected) + " arguments, got " +
+           std::to_string(args->items.size()));
+    }
+    // Tensors are never mutated (BUILD/SETITEM/APPEND refuse them), so sharing the node is safe.
+    PickleValue* tensor = const_cast<PickleValue*>(args->items[0]);
+    if (tensor->kind != Kind::kTensor) fail(name + " wraps a " +
+                                            std::string(pickle_kind_name(tensor->kind)) +
+                                            ", not a tensor");
+    if (expected == 4) {
+      const PickleValue& state = *args->items[3];
+      const bool empty = state.kind == Kind::kNone ||
+                         (state.is_dict() && state.dict->entries.empty());
+      if (!empty) fail("_rebuild_parameter_with_state with Python attributes is not supported");
+    }
+    push(tensor);
+  } else {
+    fail("torch " + printable(name) + " may only appear inside a storage persistent id");
+  }
+}
+
+void PickleMachine::op_persistent_id() {
+  const PickleValue* pid = pop("BINPERSID");
+  if (pid->kind != Kind::kTuple || pid->items.empty() ||
+      pid->items[0]->kind != Kind::kString || pid->items[0]->text != "storage") {
+    fail("persistent id is not a ('storage', ...) tuple");
+  }
+  if (pid->items.size() == 6) {
+    fail("persistent id has 6 fields (legacy pre-1.6 format); re-save with torch>=1.6 torch.save");
+  }
+  if (pid->items.size() != 5) {
+    fail("storage persistent id has " + std::to_string(pid->items.size()) +
+         " fields, expected 5 ('storage', class, key, location, numel)");
+  }
+  const PickleValue& cls = *pid->items[1];
+  const PickleValue& key = *pid->items[2];
+  const PickleValue& location = *pid->items[3];
+  const PickleValue& numel = *pid->items[4];
+  if (cls.kind != Kind::kGlobal || cls.module != "torch" || !storage_class_type(cls.text)) {
+    fail("storage persistent id does not name a torch <Type>Storage class");
+  }
+  if (key.kind != Kind::kString) fail("storage key is not a str");
+  if (location.kind != Kind::kString) fail("storage location is not a str");
+  if (numel.kind != Kind::kInt || numel.integer < 0) {
+    fail("storage numel is not a non-negative int");
+  }
+  PickleValue* value = make(Kind::kStorage);
+  value->storage = std::make_unique<StorageRef>();
+  value->storage->type = *storage_class_type(cls.text);
+  value->storage->class_name = cls.text;
+  value->storage->key = key.text;
+  value->storage->location = location.text;
+  value->storage->numel = numel.integer;
+  push(value);
+}
+
+PickleTree PickleMachine::run() {
+  while (pos_ < size_) {
+    op_offset_ = pos_;
+    const uint8_t op = data_[pos_++];
+    switch (op) {
+      case 0x80: {  // PROTO
+        const uint64_t protocol = read_le(1, "PROTO");
+        if (protocol < 2 || protocol > 5) {
+          fail("pickle protocol " + std::to_string(protocol) +
+               " is not supported (torch.save writes 2; 4 and 5 are read too)");
+        }
+        break;
+      }
+      case 0x95: {  // FRAME: a length hint, the opcodes follow inline
+        const uint64_t length = read_le(8, "FRAME");
+        if (length > size_ - pos_) fail("FRAME of " + std::to_string(length) + " bytes is truncated");
+        break;
+      }
+      case 'c': {  // GLOBAL
+        const std::string module = read_line("GLOBAL module");
+        const std::string name = read_line("GLOBAL name");
+        op_global(module, name);
+        break;
+      }
+      case 0x93: {  // STACK_GLOBAL
+        const PickleValue* name = pop("STACK_GLOBAL");
+        const PickleValue* module = pop("STACK_GLOBAL");
+        if (name->kind != Kind::kString || module->kind != Kind::kString) {
+          fail("STACK_GLOBAL needs two str");
+        }
+        op_global(module->text, name->text);
+        break;
+      }
+      case 'q': memo_put(read_le(1, "BINPUT"), top("BINPUT")); break;
+      case 'r': memo_put(read_le(4, "LONG_BINPUT"), top("LONG_BINPUT")); break;
+      case 0x94: memo_put(memo_.size(), top("MEMOIZE")); break;
+      case 'h': push(memo_get(read_le(1, "BINGET"))); break;
+      case 'j': push(memo_get(read_le(4, "LONG_BINGET"))); break;
+      case '(':  // MARK
+        if (marks_.size() >= limits_.max_stack) fail("too many nested MARKs");
+        marks_.push_back(stack_.size());
+        break;
+      case ')': push(make(Kind::kTuple)); break;
+      case '}': push(make(Kind::kDict)); break;
+      case ']': push(make(Kind::kList)); break;
+      case 't': push(make_tuple(pop_to_mark("TUPLE"))); break;
+      case 0x85:
+      case 0x86:
+      case 0x87: {  // TUPLE1..3
+        const size_t n = static_cast<size_t>(op - 0x84);
+        std::vector<PickleValue*> items(n);
+        for (size_t i = n; i-- > 0;) items[i] = pop("TUPLEn");
+        push(make_tuple(std::move(items)));
+        break;
+      }
+      case 'X': {  // BINUNICODE
+        PickleValue* s = make(Kind::kString);
+        s->text = read_text(read_le(4, "BINUNICODE length"), "BINUNICODE");
+        push(s);
+        break;
+      }
+      case 0x8c: {  // SHORT_BINUNICODE
+        PickleValue* s = make(Kind::kString);
+        s->text = read_text(read_le(1, "SHORT_BINUNICODE length"), "SHORT_BINUNICODE");
+        push(s);
+        break;
+      }
+      case 0x8d: {  // BINUNICODE8
+        PickleValue* s = make(Kind::kString);
+        s->text = read_text(read_le(8, "BINUNICODE8 length"), "BINUNICODE8");
+        push(s);
+        break;
+      }
+      case 'U': {  // SHORT_BINSTRING (torch.load decodes it as UTF-8)
+        PickleValue* s = make(Kind::kString);
+        s->text = read_text(read_le(1, "SHORT_BINSTRING length"), "SHORT_BINSTRING");
+        push(s);
+        break;
+      }
+      case 'K': push(make_int(static_cast<int64_t>(read_le(1, "BININT1")))); break;
+      case 'M': push(make_int(static_cast<int64_t>(read_le(2, "BININT2")))); break;
+      case 'J':
+        push(make_int(static_cast<int32_t>(static_cast<uint32_t>(read_le(4, "BININT")))));
+        break;
+      case 0x8a: {  // LONG1: little-endian two's complement, up to 8 bytes here
+        const uint64_t n = read_le(1, "LONG1 length");
+        if (n > 8) fail("LONG1 integer of " + std::to_string(n) + " bytes does not fit int64");
+        uint64_t v = read_le(static_cast<size_t>(n), "LONG1");
+        if (n > 0 && n < 8 && (v >> (8 * n - 1)) != 0) v |= ~uint64_t{0} << (8 * n);
+        push(make_int(static_cast<int64_t>(v)));
+        break;
+      }
+      case 'G': {  // BINFLOAT, big-endian
+        const uint8_t* p = take(8, "BINFLOAT");
+        uint64_t bits = 0;
+        for (int i = 0; i < 8; ++i) bits = (bits << 8) | p[i];
+        PickleValue* f = make(Kind::kFloat);
+        std::memcpy(&f->real, &bits, sizeof bits);
+        push(f);
+        break;
+      }
+      case 0x88:
+      case 0x89: {  // NEWTRUE, NEWFALSE
+        PickleValue* b = make(Kind::kBool);
+        b->boolean = op == 0x88;
+        push(b);
+        break;
+      }
+      case 'N': push(make(Kind::kNone)); break;
+      case 'Q': op_persistent_id(); break;
+      case 'R': op_reduce("REDUCE"); break;
+      case 0x81: op_reduce("NEWOBJ"); break;
+      case 'b': {  // BUILD: a dict's state (OrderedDict._metadata) is kept and ignored
+        PickleValue* state = pop("BUILD");
+        PickleValue* target = top("BUILD");
+        if (!target->is_dict()) {
+          fail(std::string("BUILD on a ") + pickle_kind_name(target->kind) + " is not supported");
+        }
+        target->dict->state = state;
+        break;
+      }
+      case 's': {  // SETITEM
+        PickleValue* value = pop("SETITEM");
+        PickleValue* key = pop("SETITEM");
+        set_item(top("SETITEM"), key, value);
+        break;
+      }
+      case 'u': {  // SETITEMS
+        const std::vector<PickleValue*> items = pop_to_mark("SETITEMS");
+        if (items.size() % 2 != 0) fail("SETITEMS with an odd number of values");
+        PickleValue* dict = top("SETITEMS");
+        for (size_t i = 0; i < items.size(); i += 2) set_item(dict, items[i], items[i + 1]);
+        break;
+      }
+      case 'a': {  // APPEND
+        PickleValue* value = pop("APPEND");
+        PickleValue* list = top("APPEND");
+        if (list->kind != Kind::kList) fail("APPEND to a non-list");
+        list->items.push_back(value);
+        break;
+      }
+      case 'e': {  // APPENDS
+        const std::vector<PickleValue*> items = pop_to_mark("APPENDS");
+        PickleValue* list = top("APPENDS");
+        if (list->kind != Kind::kList) fail("APPENDS to a non-list");
+        list->items.insert(list->items.end(), items.begin(), items.end());
+        break;
+      }
+      case '.': {  // STOP
+        tree_.root_ = pop("STOP");
+        return std::move(tree_);
+      }
+      default: {
+        std::string shown;
+        if (op >= 0x21 && op < 0x7f) shown = std::string(" ('") + static_cast<char>(op) + "')";
+        fail("pickle opcode " + hex(op) + shown + " is not supported in a state dict");
+      }
+    }
+  }
+  op_offset_ = pos_;
+  fail("pickle ends without STOP");
+}
+
+PickleTree unpickle(const uint8_t* data, size_t size, const std::string& where,
+                    const PickleLimits& limits) {
+  return PickleMachine(data, size, where, limits).run();
+}
+
+}  // namespace flipnet::tools

@@ -1,0 +1,106 @@
+// A small restricted unpickler for torch.save's data.pkl. Hand-written: no C++ library reads
+// pickles without executing them. It never calls anything; the few callables a state dict needs
+// (checkpoint-formats.md section 4) are recognised by name and turned into inert values, every
+// other GLOBAL is refused. Input is untrusted: every read is bounds-checked and the value, stack,
+// mark and memo counts are capped, so hostile bytes give a ToolError, never a crash or a hang.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "tools/export/checkpoint/element_type.h"
+
+namespace flipnet::tools {
+
+struct PickleValue;
+
+// A persistent id ('storage', torch.<Name>Storage, key, location, numel): names the zip record
+// data/<key>; location ("cpu", "cuda:0") is kept for messages only.
+struct StorageRef {
+  ElementType type = ElementType::kFloat32;
+  std::string class_name;  // "FloatStorage"
+  std::string key;
+  std::string location;
+  int64_t numel = 0;  // elements of `type` in the storage
+};
+
+// torch._utils._rebuild_tensor_v2(storage, storage_offset, size, stride, requires_grad, hooks)
+// with its argument types checked; offset and strides are in elements, not yet bounds-checked.
+struct TensorRef {
+  const PickleValue* storage = nullptr;  // kind kStorage
+  int64_t storage_offset = 0;
+  std::vector<int64_t> size;
+  std::vector<int64_t> stride;
+  size_t pickle_offset = 0;  // the REDUCE opcode, for messages
+};
+
+struct PickleValue {
+  enum class Kind {
+    kNone,
+    kBool,
+    kInt,
+    kFloat,
+    kString,
+    kTuple,
+    kList,
+    kDict,
+    kOrderedDict,
+    kGlobal,   // a whitelisted callable or storage class, not yet called
+    kStorage,  // from BINPERSID
+    kTensor,   // from _rebuild_tensor_v2 (and _rebuild_parameter, unwrapped)
+  };
+  struct DictData {
+    std::vector<std::pair<const PickleValue*, const PickleValue*>> entries;  // insertion order
+    std::unordered_map<std::string, size_t> index;  // canonical key -> entries position
+    const PickleValue* state = nullptr;  // BUILD argument (an OrderedDict's _metadata), or null
+  };
+
+  Kind kind = Kind::kNone;
+  bool boolean = false;
+  int64_t integer = 0;
+  double real = 0.0;
+  std::string text;      // kString; kGlobal: the name ("OrderedDict", "FloatStorage", ...)
+  std::string module;    // kGlobal: "collections", "torch", "torch._utils"
+  std::vector<const PickleValue*> items;  // kTuple, kList
+  std::unique_ptr<DictData> dict;         // kDict, kOrderedDict
+  std::unique_ptr<StorageRef> storage;    // kStorage
+  std::unique_ptr<TensorRef> tensor;      // kTensor
+
+  bool is_dict() const { return kind == Kind::kDict || kind == Kind::kOrderedDict; }
+};
+
+// "dict", "OrderedDict", "tensor", ... for messages.
+const char* pickle_kind_name(PickleValue::Kind kind);
+
+// The unpickled value and the arena that owns every node (pickles may share and even cycle
+// values, so nodes point at each other without owning).
+class PickleTree {
+ public:
+  const PickleValue& root() const { return *root_; }
+
+ private:
+  friend class PickleMachine;
+  std::vector<std::unique_ptr<PickleValue>> nodes_;
+  const PickleValue* root_ = nullptr;
+};
+
+struct PickleLimits {
+  size_t max_values = size_t{1} << 21;  // nodes in the arena
+  size_t max_stack = size_t{1} << 20;   // values on the stack, and open MARKs
+  size_t max_memo = size_t{1} << 20;    // memo entries
+};
+
+// Runs `data` up to STOP. `where` prefixes messages, e.g. "model.pt: data.pkl"; they continue
+// with "offset 0x1a3: ...". Throws ToolError on anything outside the subset.
+PickleTree unpickle(const uint8_t* data, size_t size, const std::string& where,
+                    const PickleLimits& limits = PickleLimits());
+
+// Printable form of untrusted text for messages: quotes kept out, control bytes as \xNN.
+std::string printable(const std::string& text, size_t max_length = 120);
+
+}  // namespace flipnet::tools

@@ -1,0 +1,213 @@
+#include "tools/export/checkpoint/torch_checkpoint.h"
+
+#include <map>
+
+#include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/element_type.h"
+#include "tools/export/checkpoint/pickle_machine.h"
+#include "tools/export/checkpoint/tensor_shape.h"
+#include "tools/export/checkpoint/zip_archive.h"
+
+namespace flipnet::tools {
+namespace {
+
+using Kind = PickleValue::Kind;
+
+std::string trimmed(const std::vector<uint8_t>& bytes) {
+  std::string text(bytes.begin(), bytes.end());
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) {
+    text.pop_back();
+  }
+  return text;
+}
+
+// Records newer PyTorch versions add; none is required (1.6-2.0 files have none of them).
+void check_format_records(const ZipArchive& zip) {
+  const std::string& name = zip.display_name();
+  if (zip.has_record("byteorder")) {
+    const std::string order = trimmed(zip.read_record("byteorder"));
+    if (order == "big") {
+      throw ToolError(name + ": record 'byteorder' says 'big': big-endian storages are not "
+                      "supported; load and re-save the checkpoint on a little-endian machine");
+    }
+    if (order != "little") {
+      throw ToolError(name + ": record 'byteorder' is '" + printable(order) +
+                      "', expected 'little'");
+    }
+  }
+  if (zip.has_record(".format_version")) {
+    // 1 only says storages are written in numeric key order; records are looked up by key.
+    const std::string version = trimmed(zip.read_record(".format_version"));
+    if (version != "1") {
+      throw ToolError(name + ": record '.format_version' is '" + printable(version) +
+                      "'; this reader knows format version 1 (PyTorch <= 2.7)");
+    }
+  }
+  // .storage_alignment is not needed: record data is located through the zip directory and
+  // copied, never assumed aligned.
+}
+
+struct LoadedStorage {
+  const StorageRef* ref = nullptr;
+  std::vector<uint8_t> bytes;
+};
+
+class TensorBuilder {
+ public:
+  explicit TensorBuilder(const ZipArchive& zip) : zip_(zip) {}
+
+  Tensor build(const std::string& key, const TensorRef& ref) {
+    const std::string where = zip_.display_name() + ": tensor '" + printable(key) + "'";
+    const StorageRef& storage = *ref.storage->storage;
+    const LoadedStorage& loaded = load(where, storage);
+
+    if (ref.storage_offset < 0) {
+      throw ToolError(where + ": negative storage offset " + std::to_string(ref.storage_offset));
+    }
+    for (size_t d = 0; d < ref.size.size(); ++d) {
+      if (ref.size[d] < 0) throw ToolError(where + ": negative size " + shape_to_string(ref.size));
+      if (ref.stride[d] < 0) {
+        throw ToolError(where + ": negative stride " + shape_to_string(ref.stride) +
+                        " (flipped views are not supported; save a .contiguous() copy)");
+      }
+    }
+    const std::optional<int64_t> count = checked_element_count(ref.size);
+    if (!count) {
+      throw ToolError(where + ": size " + shape_to_string(ref.size) + " has more than " +
+                      std::to_string(kMaxTensorElements) + " elements");
+    }
+    const std::string view = "view (size " + shape_to_string(ref.size) + ", stride " +
+                             shape_to_string(ref.stride) + ", offset " +
+                             std::to_string(ref.storage_offset) + ")";
+    if (*count > 0) {
+      // Last element = offset + sum (size_k - 1) * stride_k; must lie inside the storage.
+      int64_t last = ref.storage_offset;
+      for (size_t d = 0; d < ref.size.size(); ++d) {
+        int64_t step;
+        if (__builtin_mul_overflow(ref.size[d] - 1, ref.stride[d], &step) ||
+            __builtin_add_overflow(last, step, &last)) {
+          throw ToolError(where + ": " + view + " overflows");
+        }
+      }
+      if (last >= storage.numel) {
+        throw ToolError(where + ": " + view + " reaches element " + std::to_string(last) +
+                        " of storage '" + printable(storage.key) + "', which holds " +
+                        std::to_string(storage.numel) + " elements");
+      }
+    }
+
+    Tensor tensor;
+    tensor.shape = ref.size;
+    tensor.source_dtype = element_type_name(storage.type);
+    const size_t parts = element_parts(storage.type);
+    const size_t element_bytes = element_size(storage.type);
+    if (parts == 2) tensor.shape.push_back(2);  // complex as (..., 2): re, im
+    tensor.values.resize(static_cast<size_t>(*count) * parts);
+
+    // Walk the indices in row-major order with an odometer; `index` follows in storage elements.
+    const size_t rank = ref.size.size();
+    std::vector<int64_t> position(rank, 0);
+    int64_t index = ref.storage_offset;
+    for (int64_t n = 0; n < *count; ++n) {
+      decode_element(loaded.bytes.data() + static_cast<size_t>(index) * element_bytes,
+                     storage.type, tensor.values.data() + static_cast<size_t>(n) * parts);
+      for (size_t d = rank; d-- > 0;) {
+        if (++position[d] < ref.size[d]) {
+          index += ref.stride[d];
+          break;
+        }
+        index -= (position[d] - 1) * ref.stride[d];
+        position[d] = 0;
+      }
+    }
+    return tensor;
+  }
+
+ private:
+  // Each storage is read once; views share it. The record must hold exactly numel elements.
+  const LoadedStorage& load(const std::string& where, const StorageRef& storage) {
+    const auto found = storages_.find(storage.key);
+    if (found != storages_.end()) {
+      const StorageRef& first = *found->second.ref;
+      if (first.type != storage.type || first.numel != storage.numel) {
+        throw ToolError(where + ": storage '" + printable(storage.key) + "' is referenced as " +
+                        storage.class_name + " of " + std::to_string(storage.numel) +
+                        " elements and elsewhere as " + first.class_name + " of " +
+                        std::to_string(first.numel));
+      }
+      return found->second;
+    }
+    const std::string record = "data/" + storage.key;
+    const std::optional<uint64_t> size = zip_.record_size(record);
+    if (!size) {
+      throw ToolError(where + ": storage record '" + zip_.prefix() + printable(record) +
+                      "' is missing");
+    }
+    uint64_t expected;
+    if (__builtin_mul_overflow(static_cast<uint64_t>(storage.numel),
+                               static_cast<uint64_t>(element_size(storage.type)), &expected) ||
+        expected != *size) {
+      throw ToolError(where + ": storage record '" + zip_.prefix() + printable(record) + "' has " +
+                      std::to_string(*size) + " bytes, but " + storage.class_name + " of " +
+                      std::to_string(storage.numel) + " elements needs " +
+                      std::to_string(static_cast<uint64_t>(storage.numel)) + " x " +
+                      std::to_string(element_size(storage.type)));
+    }
+    LoadedStorage& loaded = storages_[storage.key];
+    loaded.ref = &storage;
+    loaded.bytes = zip_.read_record(record);
+    return loaded;
+  }
+
+  const ZipArchive& zip_;
+  std::map<std::string, LoadedStorage> storages_;
+};
+
+}  // namespace
+
+TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& display_name) {
+  const ZipArchive zip(bytes, display_name);
+  bool torchscript = zip.has_record("constants.pkl");
+  for (const std::string& record : zip.record_names()) {
+    if (record.rfind("code/", 0) == 0) torchscript = true;
+  }
+  if (torchscript) {
+    throw ToolError(display_name + ": this is a TorchScript archive (torch.jit.save), not a "
+                    "state dict; save the eager model's weights instead: "
+                    "torch.save(model.state_dict(), path)");
+  }
+  check_format_records(zip);
+  if (!zip.has_record("data.pkl")) {
+    throw ToolError(display_name + ": zip has no record '" + zip.prefix() +
+                    "data.pkl'; not a torch.save checkpoint");
+  }
+  const std::vector<uint8_t> pickle = zip.read_record("data.pkl");
+  const PickleTree tree = unpickle(pickle.data(), pickle.size(), display_name + ": data.pkl");
+  const PickleValue& root = tree.root();
+
+  if (!root.is_dict()) {
+    throw ToolError(display_name + ": data.pkl holds a " + pickle_kind_name(root.kind) +
+                    ", expected a state dict (a dict of tensors): save model.state_dict()");
+  }
+  TensorMap tensors;
+  TensorBuilder builder(zip);
+  for (const auto& [key, value] : root.dict->entries) {
+    if (key->kind != Kind::kString) {
+      throw ToolError(display_name + ": state dict key of type " + pickle_kind_name(key->kind) +
+                      " (keys must be parameter names)");
+    }
+    if (value->kind != Kind::kTensor) {
+      std::string hint;
+      if (value->is_dict()) {
+        hint = "; a nested dict is not read — save the state dict itself, e.g. "
+               "torch.save(checkpoint['" + printable(key->text) + "'], path)";
+      }
+      throw ToolError(display_name + ": state dict entry '" + printable(key->text) + "' is a " +
+                      pickle_kind_name(value->kind) + ", not a tensor" + hint);
+    }
+    tensors.emplace(key->text, builder.build(key->text, *value->tensor));
+  }
+  return tensors;
+}
+
+}  // namespace flipnet::tools

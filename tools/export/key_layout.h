@@ -1,0 +1,44 @@
+// Which network a state dict holds, and under which key prefix, from the key names alone:
+//   FlipNet           P.filter_kernel + P.mlp.{2j}.weight [+ P.norm_layer.*]
+//   LipsNet (public)  P.f_net.{2j}.* + P.k_net.k (global) or P.k_net.k.{2j}.* (local)
+//   LipsNet (GOPS)    P.pi.mlp.{2j}.* + P.pi.K.K or P.pi.K.K.{2j}.* [+ P.act_high_lim/act_low_lim]
+//   MLP (GOPS)        P.pi.{2j}.* [+ P.act_high_lim/act_low_lim]   (DetermPolicy)
+//   MLP               P.{2j}.*
+// (any Linear may be spectrally normalized: weight_orig/weight_u/weight_v). A layout that is part
+// of a bigger one (FlipNet's mlp.* as a plain MLP) is dropped; GOPS networks other than the
+// policy (policy_target.*, q*, v*, value*, *_target.*, log_alpha) are skipped unless --prefix
+// names them.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tools/export/checkpoint/tensor.h"
+#include "tools/export/export_options.h"
+
+namespace flipnet::tools {
+
+enum class LayoutKind { kFlipNet, kLipsNet, kGopsLipsNet, kGopsMlp, kMlp };
+
+struct KeyLayout {
+  LayoutKind kind = LayoutKind::kMlp;
+  std::string prefix;
+  std::set<std::string> keys;  // every key the layout uses
+  bool spectral_norm = false;  // some Linear has weight_orig (or a parametrization)
+};
+
+// All candidates after pruning and skipping (before --arch), in a fixed order.
+std::vector<KeyLayout> find_key_layouts(const TensorMap& tensors,
+                                        const std::optional<std::string>& prefix);
+
+// The one layout matching --prefix/--arch; throws ToolError naming the candidates otherwise.
+KeyLayout select_key_layout(const TensorMap& tensors, const std::optional<ArchFlag>& arch,
+                            const std::optional<std::string>& prefix);
+
+ArchFlag layout_arch(const KeyLayout& layout);
+std::string describe_layout(const KeyLayout& layout);  // "FlipNet at prefix 'policy.'"
+const char* layout_kind_name(LayoutKind kind);         // "GOPS DetermPolicy (pi.{2j})"
+
+}  // namespace flipnet::tools

@@ -1,0 +1,7 @@
+add_library(flipnet_observation_csv STATIC observation_csv.cc)
+target_include_directories(flipnet_observation_csv PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_observation_csv PRIVATE ${FLIPNET_WARNINGS})
+
+add_executable(flipnet-replay main.cc)
+target_compile_options(flipnet-replay PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet-replay PRIVATE flipnet_port_linux flipnet_observation_csv CLI11::CLI11)

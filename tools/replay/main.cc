@@ -1,0 +1,130 @@
+// flipnet-replay: streams a recorded observation CSV through a blob with the same runtime API the
+// ECU firmware uses (BlobView -> Model -> Policy::step), one row per control step, and writes
+// one action row per step. Per-step compute time is summarised on stderr.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+#include "ports/linux/loaded_policy.h"
+#include "ports/linux/monotonic_clock.h"
+#include "tools/common/tool_error.h"
+#include "tools/replay/observation_csv.h"
+
+namespace {
+
+using flipnet::tools::ToolError;
+
+struct Options {
+  std::string model;
+  std::string input;
+  std::string output = "-";
+  bool force = false;
+  bool skip_self_test = false;
+  bool quiet = false;
+};
+
+double percentile(std::vector<double> sorted_values, double p) {
+  if (sorted_values.empty()) return 0.0;
+  std::sort(sorted_values.begin(), sorted_values.end());
+  const size_t index = static_cast<size_t>(p * static_cast<double>(sorted_values.size() - 1) + 0.5);
+  return sorted_values[std::min(index, sorted_values.size() - 1)];
+}
+
+int run(const Options& options) {
+  flipnet::linux_port::LoadedPolicy loaded;
+  char error[512];
+  if (!loaded.load(options.model.c_str(), !options.skip_self_test, error, sizeof error))
+    throw ToolError(error);
+  const auto& model = loaded.model();
+
+  std::ifstream input_file;
+  std::istream* input = &std::cin;
+  if (options.input != "-") {
+    input_file.open(options.input);
+    if (!input_file) throw ToolError(options.input + ": cannot open for reading");
+    input = &input_file;
+  }
+
+  // Actions go to a temporary file renamed at the end, so a failed run leaves no partial output.
+  std::ofstream output_file;
+  std::string temporary;
+  if (options.output != "-") {
+    if (std::filesystem::exists(options.output) && !options.force)
+      throw ToolError(options.output + ": exists; pass --force to overwrite it");
+    temporary = options.output + ".partial";
+    output_file.open(temporary, std::ios::trunc);
+    if (!output_file) throw ToolError(temporary + ": cannot open for writing");
+  }
+  std::ostream& output = options.output == "-" ? std::cout : output_file;
+
+  flipnet::tools::ObservationCsv rows(*input, options.input, model.obs_dim);
+  std::vector<float> observation;
+  std::vector<float> action(model.action_dim);
+  std::vector<double> step_us;
+  char number[32];
+  try {
+    while (rows.next(observation)) {
+      const int64_t start = flipnet::linux_port::monotonic_ns();
+      const flipnet::Status status = loaded.policy().step(observation.data(), action.data());
+      const int64_t stop = flipnet::linux_port::monotonic_ns();
+      if (!status.ok()) {
+        char reason[160];
+        throw ToolError(options.input + ":" + std::to_string(rows.line_number()) + ": " +
+                        flipnet::format_status(status, reason, sizeof reason));
+      }
+      step_us.push_back(static_cast<double>(stop - start) / 1000.0);
+      for (uint32_t i = 0; i < model.action_dim; ++i) {
+        std::snprintf(number, sizeof number, "%.9g", static_cast<double>(action[i]));
+        if (i > 0) output << ',';
+        output << number;
+      }
+      output << '\n';
+    }
+    output.flush();
+    if (!output) throw ToolError(options.output + ": write failed");
+  } catch (...) {
+    if (!temporary.empty()) {
+      output_file.close();
+      std::filesystem::remove(temporary);
+    }
+    throw;
+  }
+  if (!temporary.empty()) {
+    output_file.close();
+    std::filesystem::rename(temporary, options.output);
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr,
+                 "flipnet-replay: %zu steps, obs_dim %u, action_dim %u, arena %zu bytes; step time "
+                 "median %.2f us, p99 %.2f us, max %.2f us\n",
+                 step_us.size(), model.obs_dim, model.action_dim, loaded.arena_size(),
+                 percentile(step_us, 0.5), percentile(step_us, 0.99), percentile(step_us, 1.0));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Replay an observation CSV through a FlipNet blob and write one action row per step"};
+  Options options;
+  app.add_option("model", options.model, "Model blob (.flip)")->required();
+  app.add_option("--input,-i", options.input, "Observation CSV, one row per step ('-' = stdin)")
+      ->required();
+  app.add_option("--output,-o", options.output, "Action CSV to write ('-' = stdout)");
+  app.add_flag("--force", options.force, "Overwrite an existing output file");
+  app.add_flag("--skip-self-test", options.skip_self_test, "Do not run the blob's self-test at load");
+  app.add_flag("--quiet,-q", options.quiet, "No timing summary on stderr");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flipnet-replay: error: %s\n", e.what());
+    return 1;
+  }
+}
