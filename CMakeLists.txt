@@ -23,7 +23,7 @@ if(FLIPNET_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(kissfft REQUIRED COMPONENTS float)
+find_package(kissfft REQUIRED COMPONENTS SHARED float)
 
 add_subdirectory(runtime)
 add_subdirectory(ports)

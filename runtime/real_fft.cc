@@ -1,11 +1,11 @@
 // Real FFT without heap use after init.
 //
 // KISS FFT allocates inside a transform for any prime factor other than 2, 3, 5 (its generic
-// butterfly mallocs a scratch row) and for in-place calls, and has no allocation-free mode for
-// those lengths. So KISS is only called out-of-place on {2,3,5}-smooth lengths, and every other
-// length goes through code written here: a precomputed DFT matrix (small n) or Bluestein's
-// chirp-z transform, hand-written on top of a smooth-length KISS FFT with the chirp and its
-// spectrum precomputed at init in the caller's memory.
+// butterfly mallocs a scratch row) and for in-place calls. So KISS is only called out-of-place on
+// {2,3,5}-smooth lengths, and every other length goes through a precomputed DFT matrix (small n)
+// or Bluestein's chirp-z transform. Bluestein is hand-written here because KISS FFT has no
+// allocation-free path for those lengths; it runs on a smooth-length KISS FFT, with the chirp and
+// its spectrum precomputed at init in the caller's memory.
 //
 // Algorithms (RealFft::Algorithm), with h = n/2 and J = ceil(n/2) - 1:
 //  kDirect        X_k = x_0 + sum_{j=1}^{J} (x_j + x_{n-j}) cos + i (x_{n-j} - x_j) sin
@@ -43,9 +43,13 @@ static_assert(alignof(ComplexFloat) == alignof(kiss_fft_cpx), "KISS must use flo
 
 // Keeps every size_t and int computation far from overflow, also on 32-bit targets.
 constexpr uint32_t kMaxLength = 1u << 20;
+// The direct matrix takes about n^2 bytes; past this it is never the cheapest anyway.
+constexpr uint32_t kMaxDirectLength = 2048;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-kiss_fft_cpx* as_kiss(ComplexFloat* p) { return reinterpret_cast<kiss_fft_cpx*>(p); }
+kiss_fft_cpx* as_kiss(ComplexFloat* p) {
+  return reinterpret_cast<kiss_fft_cpx*>(p);
+}
 const kiss_fft_cpx* as_kiss(const ComplexFloat* p) {
   return reinterpret_cast<const kiss_fft_cpx*>(p);
 }
@@ -70,22 +74,24 @@ bool is_smooth(uint32_t size) {
   return size == 1;
 }
 
-// Estimated cost of one KISS complex FFT of a smooth `size`, in flop-like units: radices in the
-// order kf_factor picks them (4s, then 2, 3, 5), flops per point per stage counted from kf_bfly*
-// (2: 5, 4: 9.5, 3: 9.3, 5: 15), plus a per-call overhead for kf_work's recursion.
+// Estimated cost of one KISS complex FFT of a smooth `size`, in "flops": radices in the order
+// kf_factor picks them (4s, then 2, 3, 5) with the real operations per point and stage counted
+// in kf_bfly2/4/3/5 (5, 9.5, 9.3, 15), plus kf_work's recursion, about 29 flops per call and 63
+// per transform. Against timings of the scalar Debian build on x86-64 this is within 22% for
+// every smooth size up to 1100, at 0.10 ns per unit.
 double kiss_fft_cost(uint32_t size) {
   double per_point = 0;
   double calls = 1;
   double span = 1;
   uint32_t rest = size;
   while (rest > 1) {
-    uint32_t p = rest % 4 == 0 ? 4 : rest % 2 == 0 ? 2 : rest % 3 == 0 ? 3 : 5;
+    const uint32_t p = rest % 4 == 0 ? 4 : rest % 2 == 0 ? 2 : rest % 3 == 0 ? 3 : 5;
     per_point += p == 2 ? 5.0 : p == 4 ? 9.5 : p == 3 ? 9.3 : 15.0;
     rest /= p;
     span *= p;
     if (rest > 1) calls += span;
   }
-  return per_point * size + 20.0 * calls + 40.0;
+  return per_point * size + 29.0 * calls + 63.0;
 }
 
 // The smooth complex FFT length >= need with the lowest estimated cost (a power of two is always
@@ -111,6 +117,11 @@ uint32_t bluestein_fft_size(uint32_t n, bool half) {
   return half ? best_fft_size(n - 1) : best_fft_size(n + n / 2);
 }
 
+// Row length of the direct matrix: bins 0..n/2, padded to a multiple of 4 (see accumulate).
+size_t direct_stride(uint32_t n) {
+  return (size_t{n / 2} + 1 + 3) / 4 * 4;
+}
+
 size_t kiss_plan_bytes(uint32_t size) {
   size_t bytes = 0;  // mem = NULL and *lenmem = 0: KISS only reports the size
   kiss_fft_alloc(static_cast<int>(size), 0, nullptr, &bytes);
@@ -129,7 +140,7 @@ bool RealFft::supports(Algorithm algorithm, uint32_t n) {
   if (n == 0 || n > kMaxLength) return false;
   switch (algorithm) {
     case Algorithm::kDirect:
-      return true;
+      return n <= kMaxDirectLength;
     case Algorithm::kKissReal:
       return n % 2 == 0 && n >= 4 && is_smooth(n / 2);
     case Algorithm::kKissComplex:
@@ -144,26 +155,30 @@ bool RealFft::supports(Algorithm algorithm, uint32_t n) {
 
 namespace {
 
-// Estimated flop-like cost of one transform (forward and inverse cost about the same). Loops of
-// our own count one unit per real multiply or add; KISS FFTs as kiss_fft_cost. The direct matrix
-// loops are contiguous multiply-adds, the rest is loads and stores, hence no memory term.
+// Estimated cost of one transform (forward and inverse cost about the same) in the units of
+// kiss_fft_cost. The terms outside KISS were fitted to scalar timings (-O2 -fno-tree-vectorize) on
+// x86-64 for n <= 600: a direct matrix element is 2 multiply-adds plus 2 loads (4.4), KISS-based
+// paths carry a fixed 45..95 for their own loops and calls, Bluestein 2 per point of the
+// pointwise product. With it the chosen algorithm was never more than 11% slower than the
+// fastest one there. It counts scalar operations on purpose: with SIMD the direct loops run up to
+// 2.5x faster than estimated (n ~ 150..300 at -O2 on x86-64), but the matrix takes n^2 bytes,
+// which an ECU cache would not hold, so the estimate stays conservative.
 double estimated_cost(int algorithm, uint32_t n) {
-  const double h = n / 2;
   const double pairs = (n + 1) / 2 - 1;
   switch (algorithm) {
     case 0:  // kDirect
-      return 4.0 * pairs * (h + 1) + 2.0 * n;
+      return 4.4 * pairs * static_cast<double>(direct_stride(n)) + 8.0 * n + 45.0;
     case 1:  // kKissReal
-      return kiss_fft_cost(n / 2) + 10.0 * h;
+      return kiss_fft_cost(n / 2) + 45.0;
     case 2:  // kKissComplex
-      return kiss_fft_cost(n) + 2.0 * n;
+      return kiss_fft_cost(n) + 60.0;
     case 3: {  // kBluesteinReal
       const uint32_t size = bluestein_fft_size(n, false);
-      return 2.0 * kiss_fft_cost(size) + 8.0 * size + 8.0 * n;
+      return 2.0 * kiss_fft_cost(size) + 2.0 * size + 95.0;
     }
     default: {  // kBluesteinHalf
       const uint32_t size = bluestein_fft_size(n, true);
-      return 2.0 * kiss_fft_cost(size) + 8.0 * size + 22.0 * h;
+      return 2.0 * kiss_fft_cost(size) + 2.0 * size + 95.0;
     }
   }
 }
@@ -191,8 +206,8 @@ Layout carve(uint32_t n, int algorithm, Arena& arena) {
   const size_t pairs = (n + 1) / 2 - 1;
   switch (algorithm) {
     case 0:  // kDirect
-      l.table = arena.allocate<float>(2 * pairs * (h + 1));
-      l.accumulators = arena.allocate<float>(2 * (size_t{h} + 1));
+      l.table = arena.allocate<float>(2 * pairs * direct_stride(n));
+      l.accumulators = arena.allocate<float>(2 * direct_stride(n));
       break;
     case 1:  // kKissReal
       l.forward_plan_bytes = kiss_real_plan_bytes(n, 0);
@@ -225,13 +240,14 @@ Layout carve(uint32_t n, int algorithm, Arena& arena) {
 
 }  // namespace
 
+// Only called for 1 <= n <= kMaxLength, where kDirect (n <= 2048) or Bluestein (n >= 2) applies.
 RealFft::Algorithm RealFft::choose(uint32_t n) {
-  int best = 0;  // kDirect supports every n
-  double best_cost = estimated_cost(0, n);
-  for (int a = 1; a < kAlgorithmCount; ++a) {
+  int best = -1;
+  double best_cost = 0;
+  for (int a = 0; a < kAlgorithmCount; ++a) {
     if (!supports(static_cast<Algorithm>(a), n)) continue;
     const double cost = estimated_cost(a, n);
-    if (cost < best_cost) {
+    if (best < 0 || cost < best_cost) {
       best = a;
       best_cost = cost;
     }
@@ -247,12 +263,12 @@ size_t RealFft::required_bytes(uint32_t n, Algorithm algorithm) {
 }
 
 size_t RealFft::required_bytes(uint32_t n) {
-  if (!supports(Algorithm::kDirect, n)) return 0;
+  if (n == 0 || n > kMaxLength) return 0;
   return required_bytes(n, choose(n));
 }
 
 Status RealFft::init(uint32_t n, MutableByteSpan memory) {
-  if (!supports(Algorithm::kDirect, n)) {
+  if (n == 0 || n > kMaxLength) {
     n_ = 0;
     return Status::Error(ErrorCode::kFftUnsupported, "real FFT");
   }
@@ -290,13 +306,15 @@ Status RealFft::init(uint32_t n, Algorithm algorithm, MutableByteSpan memory) {
     }
   }
   if (l.table != nullptr) {
-    // Row j-1 holds cos / sin(2 pi j k / n) for k = 0..h; sines follow all cosine rows.
-    float* sines = l.table + size_t{pairs} * (h + 1);
+    // Row j-1 holds cos / sin(2 pi j k / n) for k = 0..h, zero-padded to the stride; the sine
+    // rows follow all cosine rows.
+    const size_t stride = direct_stride(n);
+    float* sines = l.table + pairs * stride;
     for (uint32_t j = 1; j <= pairs; ++j) {
-      for (uint32_t k = 0; k <= h; ++k) {
-        const ComplexFloat w = unit_root(uint64_t{j} * k, n);
-        l.table[size_t{j - 1} * (h + 1) + k] = w.re;
-        sines[size_t{j - 1} * (h + 1) + k] = w.im;
+      for (uint32_t k = 0; k < stride; ++k) {
+        const ComplexFloat w = k <= h ? unit_root(uint64_t{j} * k, n) : ComplexFloat{0, 0};
+        l.table[(j - 1) * stride + k] = w.re;
+        sines[(j - 1) * stride + k] = w.im;
       }
     }
   }
@@ -343,118 +361,114 @@ Status RealFft::init(uint32_t n, Algorithm algorithm, MutableByteSpan memory) {
 }
 
 void RealFft::forward(const float* in, ComplexFloat* out) {
+  if (n_ == 0) return;  // not (successfully) initialized
   switch (algorithm_) {
     case Algorithm::kDirect:
-      if (n_ != 0) forward_direct(in, out);
-      return;
+      return forward_direct(in, out);
     case Algorithm::kKissReal:
-      if (n_ != 0) kiss_fftr(static_cast<kiss_fftr_cfg>(forward_plan_), in, as_kiss(out));
-      return;
+      return kiss_fftr(static_cast<kiss_fftr_cfg>(forward_plan_), in, as_kiss(out));
     case Algorithm::kKissComplex:
-      if (n_ != 0) forward_kiss_complex(in, out);
-      return;
+      return forward_kiss_complex(in, out);
     case Algorithm::kBluesteinReal:
-      if (n_ != 0) forward_bluestein_real(in, out);
-      return;
+      return forward_bluestein_real(in, out);
     case Algorithm::kBluesteinHalf:
-      if (n_ != 0) forward_bluestein_half(in, out);
-      return;
+      return forward_bluestein_half(in, out);
   }
 }
 
 void RealFft::inverse(const ComplexFloat* in, float* out) {
+  if (n_ == 0) return;
   switch (algorithm_) {
     case Algorithm::kDirect:
-      if (n_ != 0) inverse_direct(in, out);
-      return;
+      return inverse_direct(in, out);
     case Algorithm::kKissReal:
       // kiss_fftri reads only Re of bins 0 and n/2 and does not write its input.
-      if (n_ != 0) kiss_fftri(static_cast<kiss_fftr_cfg>(inverse_plan_), as_kiss(in), out);
-      return;
+      return kiss_fftri(static_cast<kiss_fftr_cfg>(inverse_plan_), as_kiss(in), out);
     case Algorithm::kKissComplex:
-      if (n_ != 0) inverse_kiss_complex(in, out);
-      return;
+      return inverse_kiss_complex(in, out);
     case Algorithm::kBluesteinReal:
-      if (n_ != 0) inverse_bluestein_real(in, out);
-      return;
+      return inverse_bluestein_real(in, out);
     case Algorithm::kBluesteinHalf:
-      if (n_ != 0) inverse_bluestein_half(in, out);
-      return;
+      return inverse_bluestein_half(in, out);
   }
 }
+
+namespace {
+
+// acc[k] += scale * row[k] for k < stride (a multiple of 4). Written in blocks of four so that
+// -O2 (GCC's SLP vectorizer) turns each block into one SIMD multiply-add where there is SIMD.
+void accumulate(float* __restrict acc, const float* __restrict row, float scale, size_t stride) {
+  for (size_t k = 0; k < stride; k += 4) {
+    acc[k] += scale * row[k];
+    acc[k + 1] += scale * row[k + 1];
+    acc[k + 2] += scale * row[k + 2];
+    acc[k + 3] += scale * row[k + 3];
+  }
+}
+
+}  // namespace
 
 void RealFft::forward_direct(const float* in, ComplexFloat* out) {
   const uint32_t n = n_;
   const uint32_t h = n / 2;
   const uint32_t pairs = (n + 1) / 2 - 1;
-  const size_t width = size_t{h} + 1;
-  float* __restrict re = accumulators_;
-  float* __restrict im = accumulators_ + width;
-  for (size_t k = 0; k < width; ++k) {
+  const size_t stride = direct_stride(n);
+  float* re = accumulators_;
+  float* im = accumulators_ + stride;
+  for (size_t k = 0; k < stride; ++k) {
     re[k] = in[0];
     im[k] = 0;
   }
-  if (n % 2 == 0 && n >= 2) {
-    for (size_t k = 0; k < width; k += 2) re[k] += in[h];
-    for (size_t k = 1; k < width; k += 2) re[k] -= in[h];
+  if (n % 2 == 0) {
+    for (size_t k = 0; k <= h; k += 2) re[k] += in[h];
+    for (size_t k = 1; k <= h; k += 2) re[k] -= in[h];
   }
-  const float* __restrict cosines = table_;
-  const float* __restrict sines = table_ + pairs * width;
+  const float* cosines = table_;
+  const float* sines = table_ + pairs * stride;
   for (uint32_t j = 1; j <= pairs; ++j) {
-    const float sum = in[j] + in[n - j];
-    const float difference = in[n - j] - in[j];
-    const float* __restrict c = cosines + (j - 1) * width;
-    const float* __restrict s = sines + (j - 1) * width;
-    for (size_t k = 0; k < width; ++k) {
-      re[k] += sum * c[k];
-      im[k] += difference * s[k];
-    }
+    accumulate(re, cosines + (j - 1) * stride, in[j] + in[n - j], stride);
+    accumulate(im, sines + (j - 1) * stride, in[n - j] - in[j], stride);
   }
-  for (size_t k = 0; k < width; ++k) out[k] = ComplexFloat{re[k], im[k]};
+  for (size_t k = 0; k <= h; ++k) out[k] = ComplexFloat{re[k], im[k]};
 }
 
 void RealFft::inverse_direct(const ComplexFloat* in, float* out) {
   const uint32_t n = n_;
   const uint32_t h = n / 2;
   const uint32_t pairs = (n + 1) / 2 - 1;
-  const size_t width = size_t{h} + 1;
-  // a[j] = even part (cosines), b[j] = odd part (sines) of out[j]; out[n-j] = a[j] - b[j].
-  float* __restrict a = accumulators_;
-  float* __restrict b = accumulators_ + width;
-  for (size_t j = 0; j < width; ++j) {
+  const size_t stride = direct_stride(n);
+  // a[j] = even part (cosines), b[j] = minus the odd part (sines): out[j] = a[j] - b[j],
+  // out[n-j] = a[j] + b[j].
+  float* a = accumulators_;
+  float* b = accumulators_ + stride;
+  for (size_t j = 0; j < stride; ++j) {
     a[j] = in[0].re;
     b[j] = 0;
   }
-  if (n % 2 == 0 && n >= 2) {
-    for (size_t j = 0; j < width; j += 2) a[j] += in[h].re;
-    for (size_t j = 1; j < width; j += 2) a[j] -= in[h].re;
+  if (n % 2 == 0) {
+    for (size_t j = 0; j <= h; j += 2) a[j] += in[h].re;
+    for (size_t j = 1; j <= h; j += 2) a[j] -= in[h].re;
   }
-  const float* __restrict cosines = table_;
-  const float* __restrict sines = table_ + pairs * width;
-  for (uint32_t k = 1; k <= pairs; ++k) {
-    const float re = 2 * in[k].re;
-    const float im = 2 * in[k].im;
-    const float* __restrict c = cosines + (k - 1) * width;  // the matrix is symmetric in j, k
-    const float* __restrict s = sines + (k - 1) * width;
-    for (size_t j = 0; j < width; ++j) {
-      a[j] += re * c[j];
-      b[j] -= im * s[j];
-    }
+  const float* cosines = table_;
+  const float* sines = table_ + pairs * stride;
+  for (uint32_t k = 1; k <= pairs; ++k) {  // the matrix is symmetric in j and k
+    accumulate(a, cosines + (k - 1) * stride, 2 * in[k].re, stride);
+    accumulate(b, sines + (k - 1) * stride, 2 * in[k].im, stride);
   }
   out[0] = a[0];
   for (uint32_t j = 1; j <= pairs; ++j) {
-    out[j] = a[j] + b[j];
-    out[n - j] = a[j] - b[j];
+    out[j] = a[j] - b[j];
+    out[n - j] = a[j] + b[j];
   }
-  if (n % 2 == 0 && n >= 2) out[h] = a[h];
+  if (n % 2 == 0) out[h] = a[h];
 }
 
 void RealFft::forward_kiss_complex(const float* in, ComplexFloat* out) {
   const uint32_t n = n_;
-  ComplexFloat* __restrict a = work_a_;
+  ComplexFloat* a = work_a_;
   for (uint32_t j = 0; j < n; ++j) a[j] = ComplexFloat{in[j], 0};
   kiss_fft(static_cast<kiss_fft_cfg>(forward_plan_), as_kiss(work_a_), as_kiss(work_b_));
-  const ComplexFloat* __restrict b = work_b_;
+  const ComplexFloat* b = work_b_;
   for (uint32_t k = 0; k <= n / 2; ++k) out[k] = b[k];
   out[0].im = 0;
 }
@@ -462,27 +476,28 @@ void RealFft::forward_kiss_complex(const float* in, ComplexFloat* out) {
 void RealFft::inverse_kiss_complex(const ComplexFloat* in, float* out) {
   // n odd. x = Re(conj(FFT(conj X))) = Re(FFT(conj X)) over the Hermitian-extended spectrum.
   const uint32_t n = n_;
-  ComplexFloat* __restrict a = work_a_;
+  ComplexFloat* a = work_a_;
   a[0] = ComplexFloat{in[0].re, 0};
   for (uint32_t k = 1; k <= n / 2; ++k) {
     a[k] = ComplexFloat{in[k].re, -in[k].im};
     a[n - k] = in[k];
   }
   kiss_fft(static_cast<kiss_fft_cfg>(forward_plan_), as_kiss(work_a_), as_kiss(work_b_));
-  const ComplexFloat* __restrict b = work_b_;
+  const ComplexFloat* b = work_b_;
   for (uint32_t j = 0; j < n; ++j) out[j] = b[j].re;
 }
 
-// work_b = FFT(conj(FFT(work_a) * kernel)), i.e. M conj(IFFT(FFT(a) FFT(K)) / M), the conjugate of
-// the cyclic convolution of work_a with the kernel. `mirrored_kernel` uses K[-l] instead of K[l]
-// (its FFT is the kernel FFT read at -f). Overwrites work_a.
+// work_b = conj(work_a (*) K), the length-M cyclic convolution with the chirp kernel K: kernel_
+// holds FFT(K) / M and IFFT(Y) = conj(FFT(conj Y)), so work_b = FFT(conj(FFT(work_a) kernel_)).
+// `mirrored_kernel` convolves with K[-l] instead, whose FFT is kernel_ read at -f. Overwrites
+// work_a.
 void RealFft::bluestein_convolve(bool mirrored_kernel) {
   const auto plan = static_cast<kiss_fft_cfg>(forward_plan_);
   kiss_fft(plan, as_kiss(work_a_), as_kiss(work_b_));
   const uint32_t size = fft_size_;
-  ComplexFloat* __restrict a = work_a_;
-  const ComplexFloat* __restrict b = work_b_;
-  const ComplexFloat* __restrict k = kernel_;
+  ComplexFloat* a = work_a_;
+  const ComplexFloat* b = work_b_;
+  const ComplexFloat* k = kernel_;
   if (!mirrored_kernel) {
     for (uint32_t f = 0; f < size; ++f) {
       a[f] = ComplexFloat{b[f].re * k[f].re - b[f].im * k[f].im,
@@ -502,13 +517,13 @@ void RealFft::bluestein_convolve(bool mirrored_kernel) {
 void RealFft::forward_bluestein_real(const float* in, ComplexFloat* out) {
   const uint32_t n = n_;
   const uint32_t size = fft_size_;
-  const ComplexFloat* __restrict c = chirp_;
-  ComplexFloat* __restrict a = work_a_;
+  const ComplexFloat* c = chirp_;
+  ComplexFloat* a = work_a_;
   for (uint32_t j = 0; j < n; ++j) a[j] = ComplexFloat{in[j] * c[j].re, -in[j] * c[j].im};
   for (uint32_t j = n; j < size; ++j) a[j] = ComplexFloat{0, 0};
   bluestein_convolve(false);
   // X_k = conj(c_k) conj(work_b_k) = conj(c_k work_b_k).
-  const ComplexFloat* __restrict b = work_b_;
+  const ComplexFloat* b = work_b_;
   for (uint32_t k = 0; k <= n / 2; ++k) {
     out[k] = ComplexFloat{c[k].re * b[k].re - c[k].im * b[k].im,
                           -(c[k].re * b[k].im + c[k].im * b[k].re)};
@@ -518,15 +533,15 @@ void RealFft::forward_bluestein_real(const float* in, ComplexFloat* out) {
 }
 
 void RealFft::inverse_bluestein_real(const ComplexFloat* in, float* out) {
-  // out_j = Re sum_{k=0}^{h} w_k X_k e^{+2 pi i j k / n} = Re sum_k (w_k conj X_k) e^{-2 pi i j k/n}
-  // with w = 1 for bins 0 and n/2 (real parts only), 2 otherwise: inputs 0..h, outputs 0..n-1,
+  // out_j = Re sum_{k=0}^{h} w_k X_k e^{+2 pi i jk/n} = Re sum_k (w_k conj X_k) e^{-2 pi i jk/n},
+  // w = 1 for bins 0 and n/2 (real parts only) and 2 otherwise: inputs 0..h and outputs 0..n-1,
   // the mirror image of the forward lag range.
   const uint32_t n = n_;
   const uint32_t h = n / 2;
   const uint32_t pairs = (n + 1) / 2 - 1;
   const uint32_t size = fft_size_;
-  const ComplexFloat* __restrict c = chirp_;
-  ComplexFloat* __restrict a = work_a_;
+  const ComplexFloat* c = chirp_;
+  ComplexFloat* a = work_a_;
   a[0] = ComplexFloat{in[0].re, 0};  // c_0 = 1
   for (uint32_t k = 1; k <= pairs; ++k) {
     // 2 conj(X_k) conj(c_k) = 2 conj(X_k c_k)
@@ -537,15 +552,15 @@ void RealFft::inverse_bluestein_real(const ComplexFloat* in, float* out) {
   for (uint32_t k = h + 1; k < size; ++k) a[k] = ComplexFloat{0, 0};
   bluestein_convolve(true);
   // Re(conj(c_j) conj(work_b_j)) = Re(c_j work_b_j).
-  const ComplexFloat* __restrict b = work_b_;
+  const ComplexFloat* b = work_b_;
   for (uint32_t j = 0; j < n; ++j) out[j] = c[j].re * b[j].re - c[j].im * b[j].im;
 }
 
 void RealFft::forward_bluestein_half(const float* in, ComplexFloat* out) {
   const uint32_t m = n_ / 2;
   const uint32_t size = fft_size_;
-  const ComplexFloat* __restrict c = chirp_;
-  ComplexFloat* __restrict a = work_a_;
+  const ComplexFloat* c = chirp_;
+  ComplexFloat* a = work_a_;
   for (uint32_t j = 0; j < m; ++j) {
     const float zr = in[2 * j];
     const float zi = in[2 * j + 1];
@@ -555,8 +570,8 @@ void RealFft::forward_bluestein_half(const float* in, ComplexFloat* out) {
   bluestein_convolve(false);
   // Z_k = conj(c_k work_b_k); then X_k = E + T and X_{m-k} = conj(E - T) with
   // E = (Z_k + conj Z_{m-k}) / 2 and T = (-i e^{-2 pi i k / n} / 2) (Z_k - conj Z_{m-k}).
-  const ComplexFloat* __restrict b = work_b_;
-  const ComplexFloat* __restrict t = twiddles_;
+  const ComplexFloat* b = work_b_;
+  const ComplexFloat* t = twiddles_;
   const float z0r = c[0].re * b[0].re - c[0].im * b[0].im;
   const float z0i = -(c[0].re * b[0].im + c[0].im * b[0].re);
   out[0] = ComplexFloat{z0r + z0i, 0};
@@ -583,9 +598,9 @@ void RealFft::inverse_bluestein_half(const ComplexFloat* in, float* out) {
   // (X_k - conj X_{m-k}); then z = IFFT_m(Z') = conj(FFT_m(conj Z')) gives out = n x.
   const uint32_t m = n_ / 2;
   const uint32_t size = fft_size_;
-  const ComplexFloat* __restrict c = chirp_;
-  const ComplexFloat* __restrict t = twiddles_;
-  ComplexFloat* __restrict a = work_a_;
+  const ComplexFloat* c = chirp_;
+  const ComplexFloat* t = twiddles_;
+  ComplexFloat* a = work_a_;
   // Bluestein input conj(Z'_k) conj(c_k) = conj(Z'_k c_k); c_0 = 1 and Im X_0, Im X_m are unused.
   a[0] = ComplexFloat{in[0].re + in[m].re, -(in[0].re - in[m].re)};
   for (uint32_t k = 1; k <= m / 2; ++k) {
@@ -607,7 +622,7 @@ void RealFft::inverse_bluestein_half(const ComplexFloat* in, float* out) {
   for (uint32_t k = m; k < size; ++k) a[k] = ComplexFloat{0, 0};
   bluestein_convolve(false);
   // z_j = conj(conj(c_j) conj(work_b_j)) = c_j work_b_j = x_{2j} + i x_{2j+1} (times n).
-  const ComplexFloat* __restrict b = work_b_;
+  const ComplexFloat* b = work_b_;
   for (uint32_t j = 0; j < m; ++j) {
     out[2 * j] = c[j].re * b[j].re - c[j].im * b[j].im;
     out[2 * j + 1] = c[j].re * b[j].im + c[j].im * b[j].re;

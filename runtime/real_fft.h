@@ -31,7 +31,8 @@ class RealFft {
   // Im out[0] and (n even) Im out[n/2] are exactly 0.
   void forward(const float* in, ComplexFloat* out);
 
-  // out[j] = Re X0 + 2 sum_{k=1}^{ceil(n/2)-1} Re(X_k e^{+2 pi i j k / n}) + [n even] (-1)^j Re X_{n/2}:
+  // out[j] = Re X0 + 2 sum_{k=1}^{ceil(n/2)-1} Re(X_k e^{+2 pi i j k / n})
+  //          + [n even] (-1)^j Re X_{n/2}:
   // the imaginary parts of bin 0 and (n even) bin n/2 are ignored. `in` is not modified.
   void inverse(const ComplexFloat* in, float* out);
 
@@ -40,11 +41,11 @@ class RealFft {
  private:
   // How a length is computed; init() picks the cheapest valid one (see real_fft.cc).
   enum class Algorithm : uint8_t {
-    kDirect,          // precomputed DFT matrix, small n
-    kKissReal,        // kiss_fftr, n even with n/2 {2,3,5}-smooth
-    kKissComplex,     // kiss_fft of length n, n odd and {2,3,5}-smooth
-    kBluesteinReal,   // chirp-z on length n (odd n)
-    kBluesteinHalf,   // chirp-z on the length-n/2 complex transform + real split (even n)
+    kDirect,         // precomputed DFT matrix, small n
+    kKissReal,       // kiss_fftr, n even with n/2 {2,3,5}-smooth
+    kKissComplex,    // kiss_fft of length n, n odd and {2,3,5}-smooth
+    kBluesteinReal,  // chirp-z on length n (any n >= 2; the one for odd n)
+    kBluesteinHalf,  // chirp-z on the length-n/2 complex transform + real split (even n)
   };
   static constexpr int kAlgorithmCount = 5;
   friend struct RealFftTestAccess;  // tests force each algorithm so all of them are covered
@@ -64,19 +65,25 @@ class RealFft {
   void inverse_bluestein_half(const ComplexFloat* in, float* out);
   void bluestein_convolve(bool mirrored_kernel);
 
-  // All pointers point into the caller's memory (set by init).
-  uint32_t n_ = 0;
+  // Set by init; all pointers point into the caller's memory.
+  uint32_t n_ = 0;  // 0 until init succeeds; forward/inverse then do nothing
   Algorithm algorithm_ = Algorithm::kDirect;
-  uint32_t fft_size_ = 0;           // complex FFT length: M for Bluestein, n for kKissComplex
-  void* forward_plan_ = nullptr;    // KISS state (kiss_fftr_cfg or kiss_fft_cfg)
-  void* inverse_plan_ = nullptr;    // kiss_fftri state (kKissReal only)
-  const float* table_ = nullptr;    // kDirect: cosine rows then sine rows
-  const ComplexFloat* chirp_ = nullptr;     // Bluestein: e^{i pi l^2 / L}, l < L
-  const ComplexFloat* kernel_ = nullptr;    // Bluestein: FFT of the chirp kernel, divided by M
-  const ComplexFloat* twiddles_ = nullptr;  // kBluesteinHalf: -i e^{-2 pi i k / n} / 2
-  ComplexFloat* work_a_ = nullptr;          // scratch, fft_size_ entries
+  // Complex FFT length: M for Bluestein, n for kKissComplex.
+  uint32_t fft_size_ = 0;
+  // KISS states: kiss_fftr_cfg (kKissReal, forward and inverse) or kiss_fft_cfg (forward only).
+  void* forward_plan_ = nullptr;
+  void* inverse_plan_ = nullptr;
+  // kDirect: cosine rows, then sine rows, and two rows of sums (rows padded to 4 floats).
+  const float* table_ = nullptr;
+  float* accumulators_ = nullptr;
+  // Bluestein: chirp e^{i pi l^2 / L} (l < L), FFT(kernel) / M, and for kBluesteinHalf the split
+  // twiddles -i e^{-2 pi i k / n} / 2.
+  const ComplexFloat* chirp_ = nullptr;
+  const ComplexFloat* kernel_ = nullptr;
+  const ComplexFloat* twiddles_ = nullptr;
+  // Scratch of fft_size_ entries each (kKissComplex, Bluestein).
+  ComplexFloat* work_a_ = nullptr;
   ComplexFloat* work_b_ = nullptr;
-  float* accumulators_ = nullptr;           // kDirect scratch: 2 (n/2+1) sums
 };
 
 }  // namespace flipnet

@@ -4,6 +4,8 @@ add_executable(test_runtime
   test_activation_matches_pytorch_definitions.cc
   test_window_ring_order_and_padding.cc
   test_real_fft.cc
+  test_blob_view_rejects_corrupt_blobs.cc
+  test_model_rejects_inconsistent_records.cc
 )
 target_compile_options(test_runtime PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})

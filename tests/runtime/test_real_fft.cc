@@ -29,7 +29,6 @@ struct RealFftTestAccess {
   static Status init(RealFft& fft, int algorithm, uint32_t n, MutableByteSpan memory) {
     return fft.init(n, static_cast<RealFft::Algorithm>(algorithm), memory);
   }
-  static int chosen(uint32_t n) { return static_cast<int>(RealFft::choose(n)); }
 };
 
 namespace {
@@ -143,7 +142,8 @@ void note(double error, uint32_t n, double* worst_error, uint32_t* worst_n) {
 
 // Checks one length with one algorithm; records the worst relative errors seen.
 void check_length(uint32_t n, int algorithm) {
-  INFO("n = " << n << ", algorithm " << (algorithm == kUseChoice ? "chosen" : kAlgorithmNames[algorithm]));
+  INFO("n = " << n << ", algorithm "
+              << (algorithm == kUseChoice ? "chosen" : kAlgorithmNames[algorithm]));
   Plan plan(n, algorithm);
   REQUIRE(plan.status.ok());
   REQUIRE(plan.fft.length() == n);
@@ -157,7 +157,8 @@ void check_length(uint32_t n, int algorithm) {
   std::vector<ComplexFloat> spectrum(bins + 4, ComplexFloat{-7.0f, -7.0f});
   fft.forward(x.data(), spectrum.data());
   REQUIRE(x == x_copy);
-  for (uint32_t k = bins; k < bins + 4; ++k) REQUIRE((spectrum[k].re == -7.0f && spectrum[k].im == -7.0f));
+  for (uint32_t k = bins; k < bins + 4; ++k)
+    REQUIRE((spectrum[k].re == -7.0f && spectrum[k].im == -7.0f));
   REQUIRE(spectrum[0].im == 0.0f);
   if (n % 2 == 0) REQUIRE(spectrum[n / 2].im == 0.0f);
   const std::vector<ComplexDouble> reference = naive_rfft(x);
@@ -166,8 +167,8 @@ void check_length(uint32_t n, int algorithm) {
   signal_norm = std::sqrt(signal_norm);
   double error = 0;
   for (uint32_t k = 0; k < bins; ++k) {
-    error = std::fmax(error, std::hypot(spectrum[k].re - reference[k].re,
-                                        spectrum[k].im - reference[k].im));
+    error = std::fmax(
+        error, std::hypot(spectrum[k].re - reference[k].re, spectrum[k].im - reference[k].im));
   }
   error /= signal_norm;
   note(error, n, &w.forward, &w.forward_n);
@@ -178,7 +179,8 @@ void check_length(uint32_t n, int algorithm) {
   fft.inverse(spectrum.data(), back.data());
   for (uint32_t j = n; j < n + 4; ++j) REQUIRE(back[j] == -7.0f);
   error = 0;
-  for (uint32_t j = 0; j < n; ++j) error = std::fmax(error, std::fabs(back[j] - double{n} * x[j]));
+  for (uint32_t j = 0; j < n; ++j)
+    error = std::fmax(error, std::fabs(back[j] - static_cast<double>(n) * x[j]));
   error /= n * signal_norm;
   note(error, n, &w.round_trip, &w.round_trip_n);
   CHECK(error <= kTolerance);
@@ -237,13 +239,12 @@ std::vector<uint32_t> test_lengths() {
 TEST_CASE("RealFft matches a naive DFT for the algorithm init chooses", "[real_fft]") {
   for (uint32_t n : test_lengths()) check_length(n, kUseChoice);
   const WorstErrors& w = worst[RealFftTestAccess::kAlgorithms];
-  WARN("worst relative error, chosen algorithm: forward " << w.forward << " (n=" << w.forward_n
-       << "), inverse " << w.inverse << " (n=" << w.inverse_n << "), round trip " << w.round_trip
-       << " (n=" << w.round_trip_n << ")");
+  WARN("worst relative error, chosen algorithm: forward "
+       << w.forward << " (n=" << w.forward_n << "), inverse " << w.inverse << " (n=" << w.inverse_n
+       << "), round trip " << w.round_trip << " (n=" << w.round_trip_n << ")");
 }
 
-TEST_CASE("Every RealFft algorithm matches a naive DFT on every length it supports",
-          "[real_fft]") {
+TEST_CASE("Every RealFft algorithm matches a naive DFT on every length it supports", "[real_fft]") {
   for (int algorithm = 0; algorithm < RealFftTestAccess::kAlgorithms; ++algorithm) {
     int covered = 0;
     for (uint32_t n : test_lengths()) {
@@ -254,9 +255,10 @@ TEST_CASE("Every RealFft algorithm matches a naive DFT on every length it suppor
     CHECK(covered > 0);
     const WorstErrors& w = worst[algorithm];
     WARN("worst relative error, " << kAlgorithmNames[algorithm] << " (" << covered
-         << " lengths): forward " << w.forward << " (n=" << w.forward_n << "), inverse "
-         << w.inverse << " (n=" << w.inverse_n << "), round trip " << w.round_trip
-         << " (n=" << w.round_trip_n << ")");
+                                  << " lengths): forward " << w.forward << " (n=" << w.forward_n
+                                  << "), inverse " << w.inverse << " (n=" << w.inverse_n
+                                  << "), round trip " << w.round_trip << " (n=" << w.round_trip_n
+                                  << ")");
   }
 }
 

@@ -13,11 +13,16 @@ struct NamedActivation {
 };
 
 constexpr NamedActivation kNames[] = {
-    {"identity", blob::Activation::kIdentity}, {"relu", blob::Activation::kRelu},
-    {"leaky_relu", blob::Activation::kLeakyRelu}, {"elu", blob::Activation::kElu},
-    {"selu", blob::Activation::kSelu},         {"gelu", blob::Activation::kGelu},
-    {"silu", blob::Activation::kSilu},         {"tanh", blob::Activation::kTanh},
-    {"sigmoid", blob::Activation::kSigmoid},   {"softplus", blob::Activation::kSoftplus},
+    {"identity", blob::Activation::kIdentity},
+    {"relu", blob::Activation::kRelu},
+    {"leaky_relu", blob::Activation::kLeakyRelu},
+    {"elu", blob::Activation::kElu},
+    {"selu", blob::Activation::kSelu},
+    {"gelu", blob::Activation::kGelu},
+    {"silu", blob::Activation::kSilu},
+    {"tanh", blob::Activation::kTanh},
+    {"sigmoid", blob::Activation::kSigmoid},
+    {"softplus", blob::Activation::kSoftplus},
 };
 
 }  // namespace

@@ -45,9 +45,8 @@ DenseSpec read_layer(const TensorMap& tensors, const std::string& base, bool* sp
   }
   const Tensor& w = get_tensor(tensors, orig_key.empty() ? base + ".weight" : orig_key);
   if (w.shape.size() != 2 || w.shape[0] <= 0 || w.shape[1] <= 0)
-    throw ToolError("tensor '" + (orig_key.empty() ? base + ".weight" : orig_key) +
-                    "' has shape " + shape_text(w.shape) +
-                    ", expected (outputs, inputs) of an nn.Linear");
+    throw ToolError("tensor '" + (orig_key.empty() ? base + ".weight" : orig_key) + "' has shape " +
+                    shape_text(w.shape) + ", expected (outputs, inputs) of an nn.Linear");
   layer.outputs = static_cast<uint32_t>(w.shape[0]);
   layer.inputs = static_cast<uint32_t>(w.shape[1]);
   if (orig_key.empty()) {

@@ -59,9 +59,15 @@ std::string join(const std::vector<double>& values) {
 
 }  // namespace
 
-ArchFlag parse_arch_flag(const std::string& v) { return parse_choice(v, kArchs, "--arch"); }
-FftFlag parse_fft_flag(const std::string& v) { return parse_choice(v, kFfts, "--fft"); }
-NormFlag parse_norm_flag(const std::string& v) { return parse_choice(v, kNorms, "--norm"); }
+ArchFlag parse_arch_flag(const std::string& v) {
+  return parse_choice(v, kArchs, "--arch");
+}
+FftFlag parse_fft_flag(const std::string& v) {
+  return parse_choice(v, kFfts, "--fft");
+}
+NormFlag parse_norm_flag(const std::string& v) {
+  return parse_choice(v, kNorms, "--norm");
+}
 blob::WindowOrder parse_window_order_flag(const std::string& v) {
   return parse_choice(v, kOrders, "--window-order");
 }
@@ -71,12 +77,24 @@ blob::WindowPad parse_window_pad_flag(const std::string& v) {
 blob::OutputMap parse_output_map_flag(const std::string& v) {
   return parse_choice(v, kMaps, "--output-map");
 }
-const char* arch_flag_name(ArchFlag a) { return choice_name(a, kArchs); }
-const char* fft_flag_name(FftFlag f) { return choice_name(f, kFfts); }
-const char* norm_flag_name(NormFlag n) { return choice_name(n, kNorms); }
-const char* window_order_flag_name(blob::WindowOrder o) { return choice_name(o, kOrders); }
-const char* window_pad_flag_name(blob::WindowPad p) { return choice_name(p, kPads); }
-const char* output_map_flag_name(blob::OutputMap m) { return choice_name(m, kMaps); }
+const char* arch_flag_name(ArchFlag a) {
+  return choice_name(a, kArchs);
+}
+const char* fft_flag_name(FftFlag f) {
+  return choice_name(f, kFfts);
+}
+const char* norm_flag_name(NormFlag n) {
+  return choice_name(n, kNorms);
+}
+const char* window_order_flag_name(blob::WindowOrder o) {
+  return choice_name(o, kOrders);
+}
+const char* window_pad_flag_name(blob::WindowPad p) {
+  return choice_name(p, kPads);
+}
+const char* output_map_flag_name(blob::OutputMap m) {
+  return choice_name(m, kMaps);
+}
 
 double parse_number(const std::string& value, const std::string& flag) {
   const char* begin = value.c_str();
@@ -93,7 +111,8 @@ std::vector<double> parse_number_list(const std::string& value, const std::strin
   size_t start = 0;
   while (true) {
     const size_t comma = value.find(',', start);
-    const std::string item = value.substr(start, comma == std::string::npos ? comma : comma - start);
+    const std::string item =
+        value.substr(start, comma == std::string::npos ? comma : comma - start);
     out.push_back(parse_number(item, flag + " (item " + std::to_string(out.size() + 1) + ")"));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -113,8 +132,8 @@ uint32_t parse_count(const std::string& value, const std::string& flag) {
 
 void check_flag_combinations(const ExportOptions& o) {
   if (o.action_low.has_value() != o.action_high.has_value())
-    throw ToolError(std::string(o.action_low ? "--action-low" : "--action-high") +
-                    " needs " + (o.action_low ? "--action-high" : "--action-low") +
+    throw ToolError(std::string(o.action_low ? "--action-low" : "--action-high") + " needs " +
+                    (o.action_low ? "--action-high" : "--action-low") +
                     " too: the limits come as a pair");
   if (o.action_low) {
     if (o.action_low->size() != o.action_high->size())

@@ -6,7 +6,9 @@
 namespace flipnet::tools {
 namespace {
 
-std::string str(int64_t v) { return std::to_string(v); }
+std::string str(int64_t v) {
+  return std::to_string(v);
+}
 
 FftFlag choose_fft(const Tensor& k, int64_t d, const ExportOptions& o) {
   const int64_t rows = k.shape[0], cols = k.shape[1];
@@ -16,7 +18,8 @@ FftFlag choose_fft(const Tensor& k, int64_t d, const ExportOptions& o) {
   if (o.fft) {
     if (*o.fft == FftFlag::k2d && !fits_2d)
       throw ToolError("--fft 2d needs filter_kernel (obs_len, obs_dim//2+1, 2) = (L, " +
-                      str(d / 2 + 1) + ", 2), but the " + shape + " does not fit obs_dim " + str(d));
+                      str(d / 2 + 1) + ", 2), but the " + shape + " does not fit obs_dim " +
+                      str(d));
     if (*o.fft == FftFlag::k1d && !fits_1d)
       throw ToolError("--fft 1d needs filter_kernel (obs_len//2+1, obs_dim, 2) = (L//2+1, " +
                       str(d) + ", 2), but the " + shape + " does not fit obs_dim " + str(d));
@@ -69,7 +72,8 @@ void read_norm(const TensorMap& t, const std::string& p, int64_t d, FftFlag fft,
                const ExportOptions& o, ModelSpec* spec) {
   const NormFlag found = detected_norm(t, p);
   if (fft == FftFlag::k1d && found != NormFlag::kNone)
-    throw ToolError("the checkpoint has " + p + "norm_layer.* with a 1-D filter_kernel, but "
+    throw ToolError("the checkpoint has " + p +
+                    "norm_layer.* with a 1-D filter_kernel, but "
                     "FlipNet applies its input norm only before the 2-D filter");
   if (o.norm && *o.norm != found)
     throw ToolError(std::string("--norm ") + norm_flag_name(*o.norm) +
@@ -109,7 +113,8 @@ void read_flipnet_filter(const TensorMap& tensors, const std::string& prefix, ui
   const int64_t d = obs_dim;
   const FftFlag fft = choose_fft(k, d, options);
   spec->obs_len = choose_obs_len(k, fft, options);
-  spec->filter = fft == FftFlag::k2d ? blob::FilterKind::kSpectral2d : blob::FilterKind::kTemporalFir;
+  spec->filter =
+      fft == FftFlag::k2d ? blob::FilterKind::kSpectral2d : blob::FilterKind::kTemporalFir;
   spec->kernel_rows = static_cast<uint32_t>(k.shape[0]);
   spec->kernel_cols = static_cast<uint32_t>(k.shape[1]);
   spec->kernel.resize(static_cast<size_t>(k.shape[0] * k.shape[1]));

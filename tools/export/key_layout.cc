@@ -10,13 +10,18 @@ namespace flipnet::tools {
 namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-bool has_key(const TensorMap& t, const std::string& key) { return t.find(key) != t.end(); }
+bool has_key(const TensorMap& t, const std::string& key) {
+  return t.find(key) != t.end();
+}
 
-void add_keys_with_prefix(const TensorMap& t, const std::string& prefix, std::set<std::string>* out) {
-  for (auto it = t.lower_bound(prefix); it != t.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
+void add_keys_with_prefix(const TensorMap& t, const std::string& prefix,
+                          std::set<std::string>* out) {
+  for (auto it = t.lower_bound(prefix);
+       it != t.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
     out->insert(it->first);
 }
 
@@ -60,8 +65,9 @@ bool is_skipped_root(const std::string& prefix) {
   if (root == "policy_target" || root == "log_alpha" || root == "value" || root == "v" ||
       ends_with(root, "_target"))
     return true;
-  if (root[0] == 'q' && std::all_of(root.begin() + 1, root.end(),
-                                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+  if (root[0] == 'q' && std::all_of(root.begin() + 1, root.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      }))
     return true;
   return root.compare(0, 5, "value") == 0;
 }
@@ -128,29 +134,37 @@ std::string list_layouts(const std::vector<KeyLayout>& layouts) {
 
 const char* layout_kind_name(LayoutKind kind) {
   switch (kind) {
-    case LayoutKind::kFlipNet: return "FlipNet (filter_kernel, mlp.{2j})";
-    case LayoutKind::kLipsNet: return "LipsNet (f_net.{2j}, k_net.k)";
-    case LayoutKind::kGopsLipsNet: return "GOPS LipsNet (pi.mlp.{2j}, pi.K.K)";
-    case LayoutKind::kGopsMlp: return "GOPS DetermPolicy MLP (pi.{2j})";
-    case LayoutKind::kMlp: return "MLP ({2j})";
+    case LayoutKind::kFlipNet:
+      return "FlipNet (filter_kernel, mlp.{2j})";
+    case LayoutKind::kLipsNet:
+      return "LipsNet (f_net.{2j}, k_net.k)";
+    case LayoutKind::kGopsLipsNet:
+      return "GOPS LipsNet (pi.mlp.{2j}, pi.K.K)";
+    case LayoutKind::kGopsMlp:
+      return "GOPS DetermPolicy MLP (pi.{2j})";
+    case LayoutKind::kMlp:
+      return "MLP ({2j})";
   }
   return "?";
 }
 
 ArchFlag layout_arch(const KeyLayout& l) {
   switch (l.kind) {
-    case LayoutKind::kFlipNet: return ArchFlag::kFlipNet;
+    case LayoutKind::kFlipNet:
+      return ArchFlag::kFlipNet;
     case LayoutKind::kLipsNet:
-    case LayoutKind::kGopsLipsNet: return ArchFlag::kLipsNet;
+    case LayoutKind::kGopsLipsNet:
+      return ArchFlag::kLipsNet;
     case LayoutKind::kGopsMlp:
-    case LayoutKind::kMlp: return l.spectral_norm ? ArchFlag::kMlpSn : ArchFlag::kMlp;
+    case LayoutKind::kMlp:
+      return l.spectral_norm ? ArchFlag::kMlpSn : ArchFlag::kMlp;
   }
   return ArchFlag::kMlp;
 }
 
 std::string describe_layout(const KeyLayout& l) {
-  return std::string(layout_kind_name(l.kind)) + (l.spectral_norm ? ", spectrally normalized" : "") +
-         " at prefix '" + l.prefix + "'";
+  return std::string(layout_kind_name(l.kind)) +
+         (l.spectral_norm ? ", spectrally normalized" : "") + " at prefix '" + l.prefix + "'";
 }
 
 std::vector<KeyLayout> find_key_layouts(const TensorMap& tensors,
@@ -163,7 +177,8 @@ std::vector<KeyLayout> find_key_layouts(const TensorMap& tensors,
   }
   std::vector<KeyLayout> out;
   for (const auto& a : kept) {
-    if (std::none_of(kept.begin(), kept.end(), [&](const KeyLayout& b) { return is_dominated(a, b); }))
+    if (std::none_of(kept.begin(), kept.end(),
+                     [&](const KeyLayout& b) { return is_dominated(a, b); }))
       out.push_back(a);
   }
   return out;
@@ -175,7 +190,8 @@ KeyLayout select_key_layout(const TensorMap& tensors, const std::optional<ArchFl
   if (found.empty()) {
     std::string keys;
     size_t n = 0;
-    for (auto it = tensors.begin(); it != tensors.end() && n < 8; ++it, ++n) keys += " " + it->first;
+    for (auto it = tensors.begin(); it != tensors.end() && n < 8; ++it, ++n)
+      keys += " " + it->first;
     throw ToolError(std::string("no known policy layout in the checkpoint") +
                     (prefix ? " at --prefix '" + *prefix + "'" : "") +
                     " (expected FlipNet filter_kernel+mlp.{2j}, LipsNet f_net/k_net or "

@@ -27,11 +27,11 @@ struct DenseSpec {
 enum class NormSpec { kNone, kLayerNorm, kBatchNorm };
 
 struct SourceInfo {
-  std::string path;    // as given on the command line
-  std::string format;  // "torch-zip", "safetensors", "gops-run"
-  std::string sha256;  // of the checkpoint file
-  std::string prefix;  // key prefix of the policy, e.g. "policy."
-  std::string layout;  // what the keys looked like, e.g. "GOPS DetermPolicy (pi.{2j})"
+  std::string path;            // as given on the command line
+  std::string format;          // "torch-zip", "safetensors", "gops-run"
+  std::string sha256;          // of the checkpoint file
+  std::string prefix;          // key prefix of the policy, e.g. "policy."
+  std::string layout;          // what the keys looked like, e.g. "GOPS DetermPolicy (pi.{2j})"
   std::string iteration_file;  // GOPS runs: the apprfunc file used
   std::string flags;           // describe_flags()
 };

@@ -14,7 +14,16 @@ std::string format_number(double value) {
   return buffer;
 }
 
-std::string format_list(const std::vector<double>& values, size_t limit) {
+std::string format_float(float value) {
+  char buffer[40];
+  for (int precision = 6; precision <= 9; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, static_cast<double>(value));
+    if (std::strtof(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+std::string format_list(const std::vector<double>& values, size_t limit, bool as_float) {
   std::string out = "[";
   for (size_t i = 0; i < values.size(); ++i) {
     if (values.size() > limit && i == limit / 2) {
@@ -22,7 +31,7 @@ std::string format_list(const std::vector<double>& values, size_t limit) {
       i = values.size() - limit / 2 - 1;
       continue;
     }
-    out += format_number(values[i]);
+    out += as_float ? format_float(static_cast<float>(values[i])) : format_number(values[i]);
     if (i + 1 < values.size()) out += ", ";
   }
   return out + "]";

@@ -27,8 +27,8 @@ double spectral_norm_sigma(const Tensor& weight_orig, const Tensor& u, const Ten
     sigma += u.values[r] * wv;
   }
   if (!std::isfinite(sigma) || sigma == 0.0)
-    throw ToolError("spectral norm of '" + name + "': sigma = u^T W v is " +
-                    format_number(sigma) + ", cannot divide by it");
+    throw ToolError("spectral norm of '" + name + "': sigma = u^T W v is " + format_number(sigma) +
+                    ", cannot divide by it");
   return sigma;
 }
 

@@ -15,6 +15,7 @@ add_library(flipnet_checkpoint STATIC
   file_bytes.cc
   gops_run.cc
   pickle_machine.cc
+  printable_text.cc
   safetensors_file.cc
   sha256_hex.cc
   tensor_shape.cc

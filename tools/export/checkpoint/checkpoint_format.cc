@@ -37,15 +37,18 @@ void refuse_unreadable_format(CheckpointFormat format, const std::vector<uint8_t
     case CheckpointFormat::kSafetensors:
       return;
     case CheckpointFormat::kTorchLegacy:
-      throw ToolError(display_name + ": legacy torch.save format (PyTorch < 1.6, or "
+      throw ToolError(display_name +
+                      ": legacy torch.save format (PyTorch < 1.6, or "
                       "_use_new_zipfile_serialization=False) is not supported; load it and "
                       "re-save with torch>=1.6 torch.save(state_dict, path)");
     case CheckpointFormat::kTorchObsolete:
-      throw ToolError(display_name + ": obsolete PyTorch checkpoint format (PYTORCH1 / tar, "
+      throw ToolError(display_name +
+                      ": obsolete PyTorch checkpoint format (PYTORCH1 / tar, "
                       "PyTorch < 0.4) is not supported; load it and re-save with torch>=1.6 "
                       "torch.save(state_dict, path)");
     case CheckpointFormat::kPlainPickle:
-      throw ToolError(display_name + ": a plain Python pickle, not a torch.save checkpoint; "
+      throw ToolError(display_name +
+                      ": a plain Python pickle, not a torch.save checkpoint; "
                       "save the state dict with torch.save(model.state_dict(), path)");
     case CheckpointFormat::kUnknown:
       break;

@@ -9,11 +9,11 @@
 namespace flipnet::tools {
 
 enum class CheckpointFormat {
-  kTorchZip,      // PK 03 04: torch.save >= 1.6 (TorchScript zips are told apart when read)
-  kSafetensors,   // u64 LE N, then '{'
-  kTorchLegacy,   // the pre-1.6 pickle stream with its magic number
-  kTorchObsolete, // PYTORCH1 or a tar archive (PyTorch < 0.4)
-  kPlainPickle,   // a pickle without the torch magic (pickle.dump, not torch.save)
+  kTorchZip,       // PK 03 04: torch.save >= 1.6 (TorchScript zips are told apart when read)
+  kSafetensors,    // u64 LE N, then '{'
+  kTorchLegacy,    // the pre-1.6 pickle stream with its magic number
+  kTorchObsolete,  // PYTORCH1 or a tar archive (PyTorch < 0.4)
+  kPlainPickle,    // a pickle without the torch magic (pickle.dump, not torch.save)
   kUnknown,
 };
 

@@ -11,9 +11,9 @@
 namespace flipnet::tools {
 
 struct CheckpointSource {
-  std::string path;          // as given
-  std::string format;        // "torch-zip", "safetensors", "gops-run"
-  std::string sha256;        // hex SHA-256 of the checkpoint file read (for a GOPS run: the .pkl)
+  std::string path;    // as given
+  std::string format;  // "torch-zip", "safetensors", "gops-run"
+  std::string sha256;  // hex SHA-256 of the checkpoint file read (for a GOPS run: the .pkl)
   TensorMap tensors;
   std::optional<GopsConfig> gops;
 };

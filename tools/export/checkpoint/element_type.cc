@@ -71,21 +71,36 @@ size_t element_size(ElementType type) {
 
 const char* element_type_name(ElementType type) {
   switch (type) {
-    case ElementType::kFloat16: return "float16";
-    case ElementType::kBFloat16: return "bfloat16";
-    case ElementType::kFloat32: return "float32";
-    case ElementType::kFloat64: return "float64";
-    case ElementType::kInt8: return "int8";
-    case ElementType::kUInt8: return "uint8";
-    case ElementType::kInt16: return "int16";
-    case ElementType::kUInt16: return "uint16";
-    case ElementType::kInt32: return "int32";
-    case ElementType::kUInt32: return "uint32";
-    case ElementType::kInt64: return "int64";
-    case ElementType::kUInt64: return "uint64";
-    case ElementType::kBool: return "bool";
-    case ElementType::kComplex64: return "complex64";
-    case ElementType::kComplex128: return "complex128";
+    case ElementType::kFloat16:
+      return "float16";
+    case ElementType::kBFloat16:
+      return "bfloat16";
+    case ElementType::kFloat32:
+      return "float32";
+    case ElementType::kFloat64:
+      return "float64";
+    case ElementType::kInt8:
+      return "int8";
+    case ElementType::kUInt8:
+      return "uint8";
+    case ElementType::kInt16:
+      return "int16";
+    case ElementType::kUInt16:
+      return "uint16";
+    case ElementType::kInt32:
+      return "int32";
+    case ElementType::kUInt32:
+      return "uint32";
+    case ElementType::kInt64:
+      return "int64";
+    case ElementType::kUInt64:
+      return "uint64";
+    case ElementType::kBool:
+      return "bool";
+    case ElementType::kComplex64:
+      return "complex64";
+    case ElementType::kComplex128:
+      return "complex128";
   }
   return "?";
 }
@@ -95,11 +110,16 @@ std::optional<ElementType> storage_class_type(const std::string& class_name) {
     const char* name;
     ElementType type;
   } kTable[] = {
-      {"FloatStorage", ElementType::kFloat32},  {"DoubleStorage", ElementType::kFloat64},
-      {"HalfStorage", ElementType::kFloat16},   {"BFloat16Storage", ElementType::kBFloat16},
-      {"LongStorage", ElementType::kInt64},     {"IntStorage", ElementType::kInt32},
-      {"ShortStorage", ElementType::kInt16},    {"CharStorage", ElementType::kInt8},
-      {"ByteStorage", ElementType::kUInt8},     {"BoolStorage", ElementType::kBool},
+      {"FloatStorage", ElementType::kFloat32},
+      {"DoubleStorage", ElementType::kFloat64},
+      {"HalfStorage", ElementType::kFloat16},
+      {"BFloat16Storage", ElementType::kBFloat16},
+      {"LongStorage", ElementType::kInt64},
+      {"IntStorage", ElementType::kInt32},
+      {"ShortStorage", ElementType::kInt16},
+      {"CharStorage", ElementType::kInt8},
+      {"ByteStorage", ElementType::kUInt8},
+      {"BoolStorage", ElementType::kBool},
       {"ComplexFloatStorage", ElementType::kComplex64},
       {"ComplexDoubleStorage", ElementType::kComplex128},
   };
@@ -114,11 +134,13 @@ std::optional<ElementType> safetensors_dtype(const std::string& dtype) {
     const char* name;
     ElementType type;
   } kTable[] = {
-      {"BOOL", ElementType::kBool},   {"U8", ElementType::kUInt8},    {"I8", ElementType::kInt8},
-      {"I16", ElementType::kInt16},   {"U16", ElementType::kUInt16},  {"F16", ElementType::kFloat16},
-      {"BF16", ElementType::kBFloat16}, {"I32", ElementType::kInt32}, {"U32", ElementType::kUInt32},
-      {"F32", ElementType::kFloat32}, {"F64", ElementType::kFloat64}, {"I64", ElementType::kInt64},
-      {"U64", ElementType::kUInt64},  {"C64", ElementType::kComplex64},
+      {"BOOL", ElementType::kBool},     {"U8", ElementType::kUInt8},
+      {"I8", ElementType::kInt8},       {"I16", ElementType::kInt16},
+      {"U16", ElementType::kUInt16},    {"F16", ElementType::kFloat16},
+      {"BF16", ElementType::kBFloat16}, {"I32", ElementType::kInt32},
+      {"U32", ElementType::kUInt32},    {"F32", ElementType::kFloat32},
+      {"F64", ElementType::kFloat64},   {"I64", ElementType::kInt64},
+      {"U64", ElementType::kUInt64},    {"C64", ElementType::kComplex64},
   };
   for (const auto& entry : kTable) {
     if (dtype == entry.name) return entry.type;

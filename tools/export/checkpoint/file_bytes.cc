@@ -10,7 +10,7 @@
 
 namespace flipnet::tools {
 
-std::vector<uint8_t> read_file_bytes(const std::string& path) {
+std::vector<uint8_t> read_file_bytes(const std::string& path, uint64_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) {
@@ -27,6 +27,10 @@ std::vector<uint8_t> read_file_bytes(const std::string& path) {
   uint8_t chunk[1 << 16];
   for (;;) {
     const size_t n = std::fread(chunk, 1, sizeof chunk, file.get());
+    if (bytes.size() + n > max_bytes) {
+      throw ToolError(path + ": larger than " + std::to_string(max_bytes) +
+                      " bytes; not a control-policy checkpoint");
+    }
     bytes.insert(bytes.end(), chunk, chunk + n);
     if (n < sizeof chunk) break;
   }

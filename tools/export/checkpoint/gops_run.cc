@@ -17,9 +17,25 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const char* json_type(const json& value) {
-  if (value.is_number_integer()) return "an integer";
-  if (value.is_number_float()) return "a float";
-  return value.type_name();  // "string", "array", "object", "boolean", "null"
+  switch (value.type()) {
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+      return "an integer";
+    case json::value_t::number_float:
+      return "a float";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "a list";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::null:
+      return "null";
+    default:
+      return "something else";
+  }
 }
 
 class ConfigReader {
@@ -90,7 +106,8 @@ class ConfigReader {
   std::vector<double> per_observation(const char* key, int obs_dim) const {
     const json* value = find(key);
     if (value == nullptr) return {};
-    if (value->is_number()) return std::vector<double>(static_cast<size_t>(obs_dim), value->get<double>());
+    if (value->is_number())
+      return std::vector<double>(static_cast<size_t>(obs_dim), value->get<double>());
     if (!value->is_array()) wrong_type(key, "a number or a list of numbers", *value);
     std::vector<double> out = numbers(key);
     if (out.size() != static_cast<size_t>(obs_dim)) {
@@ -145,7 +162,8 @@ bool less_iteration(std::string a, std::string b) {
 GopsConfig read_gops_config(const std::string& config_path) {
   std::error_code ec;
   if (!fs::is_regular_file(config_path, ec)) {
-    throw ToolError(config_path + ": missing; a GOPS run folder holds config.json next to "
+    throw ToolError(config_path +
+                    ": missing; a GOPS run folder holds config.json next to "
                     "apprfunc/");
   }
   const std::vector<uint8_t> bytes = read_file_bytes(config_path);
@@ -190,11 +208,13 @@ std::string select_gops_checkpoint(const std::string& run_dir, const std::string
       return inside.string();
     }
     if (fs::is_regular_file(iteration_file, ec)) return iteration_file;
-    throw ToolError(inside.string() + ": no such apprfunc file (named as the GOPS iteration "
+    throw ToolError(inside.string() +
+                    ": no such apprfunc file (named as the GOPS iteration "
                     "file)");
   }
   if (!fs::is_directory(folder, ec)) {
-    throw ToolError(folder.string() + ": missing; a GOPS run folder holds apprfunc/ with "
+    throw ToolError(folder.string() +
+                    ": missing; a GOPS run folder holds apprfunc/ with "
                     "apprfunc_<iteration>.pkl files");
   }
   std::string best_name, best_digits;
@@ -209,7 +229,8 @@ std::string select_gops_checkpoint(const std::string& run_dir, const std::string
   }
   if (ec) throw ToolError(folder.string() + ": cannot list: " + ec.message());
   if (best_name.empty()) {
-    throw ToolError(folder.string() + ": no apprfunc_<iteration>.pkl files (apprfunc_<N>_opt.pkl "
+    throw ToolError(folder.string() +
+                    ": no apprfunc_<iteration>.pkl files (apprfunc_<N>_opt.pkl "
                     "files are only read when named)");
   }
   return (folder / best_name).string();
@@ -224,7 +245,8 @@ GopsRun read_gops_run(const std::string& run_dir, const std::string& iteration_f
   const CheckpointFormat format = detect_checkpoint_format(run.checkpoint_bytes);
   refuse_unreadable_format(format, run.checkpoint_bytes, run.checkpoint_path);
   if (format != CheckpointFormat::kTorchZip) {
-    throw ToolError(run.checkpoint_path + ": GOPS apprfunc files are torch.save zips; this one "
+    throw ToolError(run.checkpoint_path +
+                    ": GOPS apprfunc files are torch.save zips; this one "
                     "is not");
   }
   run.tensors = read_torch_zip(run.checkpoint_bytes, run.checkpoint_path);

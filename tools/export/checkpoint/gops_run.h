@@ -10,23 +10,25 @@
 
 namespace flipnet::tools {
 
+// clang-format off
 struct GopsConfig {
-  int obs_dim = 0, action_dim = 0;                 // obsv_dim, action_dim
-  std::vector<double> action_high, action_low;     // action_high_limit / action_low_limit (may be empty)
-  std::string policy_func_type, policy_func_name;  // "MLP"/"LipsNet", "DetermPolicy"/...
-  std::vector<int> hidden_sizes;                   // policy_hidden_sizes
+  int obs_dim = 0, action_dim = 0;               // obsv_dim, action_dim
+  std::vector<double> action_high, action_low;    // action_high_limit / action_low_limit (may be empty)
+  std::string policy_func_type, policy_func_name; // "MLP"/"LipsNet", "DetermPolicy"/...
+  std::vector<int> hidden_sizes;                  // policy_hidden_sizes
   std::string hidden_activation, output_activation = "linear";
-  std::vector<double> obs_scale, obs_shift;  // may be empty; obs_scale may be a scalar in JSON -> broadcast to obs_dim
-  std::optional<double> lips_eps;            // policy_eps
-  std::optional<bool> local_lips;            // policy_local_lips
-  std::vector<int> lips_hidden_sizes;        // policy_lips_hidden_sizes
-  std::optional<bool> squash_action;         // policy_squash_action
-  std::string iteration_file;                // which apprfunc file was read
+  std::vector<double> obs_scale, obs_shift;       // may be empty; obs_scale may be a scalar in JSON -> broadcast to obs_dim
+  std::optional<double> lips_eps;                 // policy_eps
+  std::optional<bool> local_lips;                 // policy_local_lips
+  std::vector<int> lips_hidden_sizes;             // policy_lips_hidden_sizes
+  std::optional<bool> squash_action;              // policy_squash_action
+  std::string iteration_file;                     // which apprfunc file was read
 };
+// clang-format on
 
 struct GopsRun {
   GopsConfig config;
-  std::string checkpoint_path;  // run_dir/apprfunc/apprfunc_<iteration>.pkl
+  std::string checkpoint_path;            // run_dir/apprfunc/apprfunc_<iteration>.pkl
   std::vector<uint8_t> checkpoint_bytes;  // the bytes the tensors were read from
   TensorMap tensors;  // every key with its prefix ("policy.", "q.", ...); the caller picks
 };

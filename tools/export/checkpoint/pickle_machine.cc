@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {
@@ -23,62 +24,27 @@ std::string hex(uint64_t value) {
   return "0x" + out;
 }
 
-bool valid_utf8(const uint8_t* p, size_t n) {
-  size_t i = 0;
-  while (i < n) {
-    const uint8_t c = p[i];
-    size_t extra;
-    uint32_t code;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if ((c & 0xe0) == 0xc0) {
-      extra = 1;
-      code = c & 0x1f;
-    } else if ((c & 0xf0) == 0xe0) {
-      extra = 2;
-      code = c & 0x0f;
-    } else if ((c & 0xf8) == 0xf0) {
-      extra = 3;
-      code = c & 0x07;
-    } else {
-      return false;
-    }
-    if (n - i <= extra) return false;
-    for (size_t k = 1; k <= extra; ++k) {
-      if ((p[i + k] & 0xc0) != 0x80) return false;
-      code = (code << 6) | (p[i + k] & 0x3f);
-    }
-    static const uint32_t kMinimum[] = {0, 0x80, 0x800, 0x10000};
-    if (code < kMinimum[extra] || code > 0x10ffff) return false;
-    // Python's 'surrogatepass' lets surrogates through; they are never valid names here.
-    if (code >= 0xd800 && code <= 0xdfff) return false;
-    i += extra + 1;
-  }
-  return true;
-}
-
 // Why a refused GLOBAL is there, when it is recognisable.
 std::string refusal_hint(const std::string& module, const std::string& name) {
   if (module == "torch" && name == "UntypedStorage") {
     return "; untyped storages (float8 and other types without a torch.<Type>Storage class) "
-           "cannot be read — convert the tensors to float32 before saving";
+           "cannot be read; convert the tensors to float32 before saving";
   }
   if (module == "torch._utils" && name == "_rebuild_tensor_v3") {
-    return "; this tensor type (float8 or newer) cannot be read — convert the tensors to float32 "
+    return "; this tensor type (float8 or newer) cannot be read; convert the tensors to float32 "
            "before saving";
   }
   if ((module == "torch._utils" && name.find("qtensor") != std::string::npos) ||
       (module == "torch" && name.rfind("Q", 0) == 0 && name.find("Storage") != std::string::npos)) {
-    return "; quantized tensors are not supported — save the float model's state_dict()";
+    return "; quantized tensors are not supported; save the float model's state_dict()";
   }
   if (module.rfind("numpy", 0) == 0) {
-    return "; numpy arrays are not supported — store torch tensors in the state dict";
+    return "; numpy arrays are not supported; store torch tensors in the state dict";
   }
   const bool class_like = !name.empty() && name[0] >= 'A' && name[0] <= 'Z';
   if (module.rfind("torch.nn", 0) == 0 || module == "__main__" || class_like) {
     return "; this looks like torch.save(model) of a whole module, which refers to its Python "
-           "classes — save model.state_dict() instead: torch.save(model.state_dict(), path)";
+           "classes; save model.state_dict() instead: torch.save(model.state_dict(), path)";
   }
   return "";
 }
@@ -87,42 +53,32 @@ std::string refusal_hint(const std::string& module, const std::string& name) {
 
 const char* pickle_kind_name(Kind kind) {
   switch (kind) {
-    case Kind::kNone: return "None";
-    case Kind::kBool: return "bool";
-    case Kind::kInt: return "int";
-    case Kind::kFloat: return "float";
-    case Kind::kString: return "str";
-    case Kind::kTuple: return "tuple";
-    case Kind::kList: return "list";
-    case Kind::kDict: return "dict";
-    case Kind::kOrderedDict: return "OrderedDict";
-    case Kind::kGlobal: return "callable";
-    case Kind::kStorage: return "storage";
-    case Kind::kTensor: return "tensor";
+    case Kind::kNone:
+      return "None";
+    case Kind::kBool:
+      return "bool";
+    case Kind::kInt:
+      return "int";
+    case Kind::kFloat:
+      return "float";
+    case Kind::kString:
+      return "str";
+    case Kind::kTuple:
+      return "tuple";
+    case Kind::kList:
+      return "list";
+    case Kind::kDict:
+      return "dict";
+    case Kind::kOrderedDict:
+      return "OrderedDict";
+    case Kind::kGlobal:
+      return "callable";
+    case Kind::kStorage:
+      return "storage";
+    case Kind::kTensor:
+      return "tensor";
   }
   return "?";
-}
-
-std::string printable(const std::string& text, size_t max_length) {
-  std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (out.size() >= max_length) {
-      out += "...";
-      break;
-    }
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7f && c != '\'' && c != '\\') {
-      out += static_cast<char>(c);
-    } else if (c >= 0x80) {
-      out += static_cast<char>(c);  // UTF-8 was validated where it came from a pickle
-    } else {
-      static const char kDigits[] = "0123456789abcdef";
-      out += "\\x";
-      out += kDigits[c >> 4];
-      out += kDigits[c & 0xf];
-    }
-  }
-  return out;
 }
 
 class PickleMachine {
@@ -156,11 +112,11 @@ class PickleMachine {
   }
   std::string read_text(uint64_t length, const char* what) {
     if (length > size_ - pos_) {
-      fail(std::string("truncated: ") + what + " of " + std::to_string(length) +
-           " bytes, only " + std::to_string(size_ - pos_) + " left");
+      fail(std::string("truncated: ") + what + " of " + std::to_string(length) + " bytes, only " +
+           std::to_string(size_ - pos_) + " left");
     }
     const uint8_t* p = take(static_cast<size_t>(length), what);
-    if (!valid_utf8(p, static_cast<size_t>(length))) fail(std::string(what) + " is not UTF-8");
+    if (!is_valid_utf8(p, static_cast<size_t>(length))) fail(std::string(what) + " is not UTF-8");
     return std::string(reinterpret_cast<const char*>(p), static_cast<size_t>(length));
   }
   // GLOBAL's "module\n" and "name\n".
@@ -261,9 +217,8 @@ class PickleMachine {
 void PickleMachine::op_global(const std::string& module, const std::string& name) {
   const bool allowed =
       (module == "collections" && name == "OrderedDict") ||
-      (module == "torch._utils" &&
-       (name == "_rebuild_tensor_v2" || name == "_rebuild_parameter" ||
-        name == "_rebuild_parameter_with_state")) ||
+      (module == "torch._utils" && (name == "_rebuild_tensor_v2" || name == "_rebuild_parameter" ||
+                                    name == "_rebuild_parameter_with_state")) ||
       (module == "torch" && storage_class_type(name).has_value());
   if (!allowed) {
     fail("pickle GLOBAL '" + printable(module) + " " + printable(name) + "' is not allowed (" +
@@ -277,12 +232,16 @@ void PickleMachine::op_global(const std::string& module, const std::string& name
 
 std::string PickleMachine::canonical_key(const PickleValue& key) {
   switch (key.kind) {
-    case Kind::kString: return "s" + key.text;
-    case Kind::kInt: return "i" + std::to_string(key.integer);
-    case Kind::kBool: return key.boolean ? "i1" : "i0";  // Python: True == 1
-    case Kind::kNone: return "n";
-    default: fail(std::string("dict key of type ") + pickle_kind_name(key.kind) +
-                  " is not supported");
+    case Kind::kString:
+      return "s" + key.text;
+    case Kind::kInt:
+      return "i" + std::to_string(key.integer);
+    case Kind::kBool:
+      return key.boolean ? "i1" : "i0";  // Python: True == 1
+    case Kind::kNone:
+      return "n";
+    default:
+      fail(std::string("dict key of type ") + pickle_kind_name(key.kind) + " is not supported");
   }
 }
 
@@ -339,11 +298,12 @@ PickleValue* PickleMachine::rebuild_tensor(const PickleValue& args) {
   if (!hooks.is_dict()) fail("_rebuild_tensor_v2 backward_hooks is not an OrderedDict");
   if (args.items.size() == 7) {
     const PickleValue& metadata = *args.items[6];
-    const bool empty = metadata.kind == Kind::kNone ||
-                       (metadata.is_dict() && metadata.dict->entries.empty());
+    const bool empty =
+        metadata.kind == Kind::kNone || (metadata.is_dict() && metadata.dict->entries.empty());
     if (!empty) {
-      fail("_rebuild_tensor_v2 tensor metadata (conjugate/negative bits) is not supported; call "
-           "resolve_conj()/resolve_neg() before saving");
+      fail(
+          "_rebuild_tensor_v2 tensor metadata (conjugate/negative bits) is not supported; call "
+          "resolve_conj()/resolve_neg() before saving");
     }
   }
   PickleValue* value = make(Kind::kTensor);
@@ -373,13 +333,12 @@ void PickleMachine::op_reduce(const char* op) {
     }
     // Tensors are never mutated (BUILD/SETITEM/APPEND refuse them), so sharing the node is safe.
     PickleValue* tensor = const_cast<PickleValue*>(args->items[0]);
-    if (tensor->kind != Kind::kTensor) fail(name + " wraps a " +
-                                            std::string(pickle_kind_name(tensor->kind)) +
-                                            ", not a tensor");
+    if (tensor->kind != Kind::kTensor)
+      fail(name + " wraps a " + std::string(pickle_kind_name(tensor->kind)) + ", not a tensor");
     if (expected == 4) {
       const PickleValue& state = *args->items[3];
-      const bool empty = state.kind == Kind::kNone ||
-                         (state.is_dict() && state.dict->entries.empty());
+      const bool empty =
+          state.kind == Kind::kNone || (state.is_dict() && state.dict->entries.empty());
       if (!empty) fail("_rebuild_parameter_with_state with Python attributes is not supported");
     }
     push(tensor);
@@ -390,8 +349,8 @@ void PickleMachine::op_reduce(const char* op) {
 
 void PickleMachine::op_persistent_id() {
   const PickleValue* pid = pop("BINPERSID");
-  if (pid->kind != Kind::kTuple || pid->items.empty() ||
-      pid->items[0]->kind != Kind::kString || pid->items[0]->text != "storage") {
+  if (pid->kind != Kind::kTuple || pid->items.empty() || pid->items[0]->kind != Kind::kString ||
+      pid->items[0]->text != "storage") {
     fail("persistent id is not a ('storage', ...) tuple");
   }
   if (pid->items.size() == 6) {
@@ -438,7 +397,8 @@ PickleTree PickleMachine::run() {
       }
       case 0x95: {  // FRAME: a length hint, the opcodes follow inline
         const uint64_t length = read_le(8, "FRAME");
-        if (length > size_ - pos_) fail("FRAME of " + std::to_string(length) + " bytes is truncated");
+        if (length > size_ - pos_)
+          fail("FRAME of " + std::to_string(length) + " bytes is truncated");
         break;
       }
       case 'c': {  // GLOBAL
@@ -456,19 +416,37 @@ PickleTree PickleMachine::run() {
         op_global(module->text, name->text);
         break;
       }
-      case 'q': memo_put(read_le(1, "BINPUT"), top("BINPUT")); break;
-      case 'r': memo_put(read_le(4, "LONG_BINPUT"), top("LONG_BINPUT")); break;
-      case 0x94: memo_put(memo_.size(), top("MEMOIZE")); break;
-      case 'h': push(memo_get(read_le(1, "BINGET"))); break;
-      case 'j': push(memo_get(read_le(4, "LONG_BINGET"))); break;
+      case 'q':
+        memo_put(read_le(1, "BINPUT"), top("BINPUT"));
+        break;
+      case 'r':
+        memo_put(read_le(4, "LONG_BINPUT"), top("LONG_BINPUT"));
+        break;
+      case 0x94:
+        memo_put(memo_.size(), top("MEMOIZE"));
+        break;
+      case 'h':
+        push(memo_get(read_le(1, "BINGET")));
+        break;
+      case 'j':
+        push(memo_get(read_le(4, "LONG_BINGET")));
+        break;
       case '(':  // MARK
         if (marks_.size() >= limits_.max_stack) fail("too many nested MARKs");
         marks_.push_back(stack_.size());
         break;
-      case ')': push(make(Kind::kTuple)); break;
-      case '}': push(make(Kind::kDict)); break;
-      case ']': push(make(Kind::kList)); break;
-      case 't': push(make_tuple(pop_to_mark("TUPLE"))); break;
+      case ')':
+        push(make(Kind::kTuple));
+        break;
+      case '}':
+        push(make(Kind::kDict));
+        break;
+      case ']':
+        push(make(Kind::kList));
+        break;
+      case 't':
+        push(make_tuple(pop_to_mark("TUPLE")));
+        break;
       case 0x85:
       case 0x86:
       case 0x87: {  // TUPLE1..3
@@ -502,8 +480,12 @@ PickleTree PickleMachine::run() {
         push(s);
         break;
       }
-      case 'K': push(make_int(static_cast<int64_t>(read_le(1, "BININT1")))); break;
-      case 'M': push(make_int(static_cast<int64_t>(read_le(2, "BININT2")))); break;
+      case 'K':
+        push(make_int(static_cast<int64_t>(read_le(1, "BININT1"))));
+        break;
+      case 'M':
+        push(make_int(static_cast<int64_t>(read_le(2, "BININT2"))));
+        break;
       case 'J':
         push(make_int(static_cast<int32_t>(static_cast<uint32_t>(read_le(4, "BININT")))));
         break;
@@ -531,10 +513,18 @@ PickleTree PickleMachine::run() {
         push(b);
         break;
       }
-      case 'N': push(make(Kind::kNone)); break;
-      case 'Q': op_persistent_id(); break;
-      case 'R': op_reduce("REDUCE"); break;
-      case 0x81: op_reduce("NEWOBJ"); break;
+      case 'N':
+        push(make(Kind::kNone));
+        break;
+      case 'Q':
+        op_persistent_id();
+        break;
+      case 'R':
+        op_reduce("REDUCE");
+        break;
+      case 0x81:
+        op_reduce("NEWOBJ");
+        break;
       case 'b': {  // BUILD: a dict's state (OrderedDict._metadata) is kept and ignored
         PickleValue* state = pop("BUILD");
         PickleValue* target = top("BUILD");

@@ -64,8 +64,8 @@ struct PickleValue {
   bool boolean = false;
   int64_t integer = 0;
   double real = 0.0;
-  std::string text;      // kString; kGlobal: the name ("OrderedDict", "FloatStorage", ...)
-  std::string module;    // kGlobal: "collections", "torch", "torch._utils"
+  std::string text;    // kString; kGlobal: the name ("OrderedDict", "FloatStorage", ...)
+  std::string module;  // kGlobal: "collections", "torch", "torch._utils"
   std::vector<const PickleValue*> items;  // kTuple, kList
   std::unique_ptr<DictData> dict;         // kDict, kOrderedDict
   std::unique_ptr<StorageRef> storage;    // kStorage
@@ -99,8 +99,5 @@ struct PickleLimits {
 // with "offset 0x1a3: ...". Throws ToolError on anything outside the subset.
 PickleTree unpickle(const uint8_t* data, size_t size, const std::string& where,
                     const PickleLimits& limits = PickleLimits());
-
-// Printable form of untrusted text for messages: quotes kept out, control bytes as \xNN.
-std::string printable(const std::string& text, size_t max_length = 120);
 
 }  // namespace flipnet::tools

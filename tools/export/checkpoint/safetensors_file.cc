@@ -6,7 +6,7 @@
 
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/element_type.h"
-#include "tools/export/checkpoint/pickle_machine.h"
+#include "tools/export/checkpoint/printable_text.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 
 namespace flipnet::tools {
@@ -38,8 +38,8 @@ json parse_header(const char* first, const char* last, const std::string& where)
         if (!open_objects.empty()) open_objects.pop_back();
         break;
       case json::parse_event_t::key:
-        if (!open_objects.empty() && !open_objects.back().insert(parsed.get<std::string>()).second &&
-            duplicate.empty()) {
+        if (!open_objects.empty() &&
+            !open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
           duplicate = parsed.get<std::string>();
         }
         break;
@@ -114,9 +114,9 @@ Entry parse_entry(const std::string& name, const json& info, const std::string& 
   const uint64_t expected = static_cast<uint64_t>(*count) * element_size(entry.type);
   if (entry.end - entry.begin != expected) {
     throw ToolError(place + ": data_offsets [" + std::to_string(entry.begin) + ", " +
-                    std::to_string(entry.end) + "] span " + std::to_string(entry.end - entry.begin) +
-                    " bytes, but " + dtype_name + " " + shape_to_string(entry.shape) + " needs " +
-                    std::to_string(expected));
+                    std::to_string(entry.end) + "] span " +
+                    std::to_string(entry.end - entry.begin) + " bytes, but " + dtype_name + " " +
+                    shape_to_string(entry.shape) + " needs " + std::to_string(expected));
   }
   return entry;
 }

@@ -17,7 +17,7 @@ inline constexpr int64_t kMaxTensorElements = int64_t{1} << 26;
 std::optional<int64_t> checked_element_count(const std::vector<int64_t>& shape,
                                              int64_t limit = kMaxTensorElements);
 
-// "(64, 3)", "()" for rank 0 — the way PyTorch prints sizes.
+// "(64, 3)", "()" for rank 0; the way PyTorch prints sizes.
 std::string shape_to_string(const std::vector<int64_t>& shape);
 
 }  // namespace flipnet::tools

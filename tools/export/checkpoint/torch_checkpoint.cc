@@ -5,6 +5,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/element_type.h"
 #include "tools/export/checkpoint/pickle_machine.h"
+#include "tools/export/checkpoint/printable_text.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 #include "tools/export/checkpoint/zip_archive.h"
 
@@ -27,7 +28,8 @@ void check_format_records(const ZipArchive& zip) {
   if (zip.has_record("byteorder")) {
     const std::string order = trimmed(zip.read_record("byteorder"));
     if (order == "big") {
-      throw ToolError(name + ": record 'byteorder' says 'big': big-endian storages are not "
+      throw ToolError(name +
+                      ": record 'byteorder' says 'big': big-endian storages are not "
                       "supported; load and re-save the checkpoint on a little-endian machine");
     }
     if (order != "little") {
@@ -109,8 +111,8 @@ class TensorBuilder {
     std::vector<int64_t> position(rank, 0);
     int64_t index = ref.storage_offset;
     for (int64_t n = 0; n < *count; ++n) {
-      decode_element(loaded.bytes.data() + static_cast<size_t>(index) * element_bytes,
-                     storage.type, tensor.values.data() + static_cast<size_t>(n) * parts);
+      decode_element(loaded.bytes.data() + static_cast<size_t>(index) * element_bytes, storage.type,
+                     tensor.values.data() + static_cast<size_t>(n) * parts);
       for (size_t d = rank; d-- > 0;) {
         if (++position[d] < ref.size[d]) {
           index += ref.stride[d];
@@ -172,7 +174,8 @@ TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& d
     if (record.rfind("code/", 0) == 0) torchscript = true;
   }
   if (torchscript) {
-    throw ToolError(display_name + ": this is a TorchScript archive (torch.jit.save), not a "
+    throw ToolError(display_name +
+                    ": this is a TorchScript archive (torch.jit.save), not a "
                     "state dict; save the eager model's weights instead: "
                     "torch.save(model.state_dict(), path)");
   }
@@ -186,7 +189,7 @@ TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& d
   const PickleValue& root = tree.root();
 
   if (!root.is_dict()) {
-    throw ToolError(display_name + ": data.pkl holds a " + pickle_kind_name(root.kind) +
+    throw ToolError(display_name + ": data.pkl top level has type " + pickle_kind_name(root.kind) +
                     ", expected a state dict (a dict of tensors): save model.state_dict()");
   }
   TensorMap tensors;
@@ -199,11 +202,13 @@ TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& d
     if (value->kind != Kind::kTensor) {
       std::string hint;
       if (value->is_dict()) {
-        hint = "; a nested dict is not read — save the state dict itself, e.g. "
-               "torch.save(checkpoint['" + printable(key->text) + "'], path)";
+        hint =
+            "; a nested dict is not read; save the state dict itself, e.g. "
+            "torch.save(checkpoint['" +
+            printable(key->text) + "'], path)";
       }
-      throw ToolError(display_name + ": state dict entry '" + printable(key->text) + "' is a " +
-                      pickle_kind_name(value->kind) + ", not a tensor" + hint);
+      throw ToolError(display_name + ": state dict entry '" + printable(key->text) + "' has type " +
+                      pickle_kind_name(value->kind) + ", not tensor" + hint);
     }
     tensors.emplace(key->text, builder.build(key->text, *value->tensor));
   }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {
@@ -42,17 +43,18 @@ ZipArchive::ZipArchive(const std::vector<uint8_t>& bytes, std::string display_na
     std::set<std::string> seen;
     for (zip_int64_t i = 0; i < count; ++i) {
       const char* raw = zip_get_name(archive_, static_cast<zip_uint64_t>(i), ZIP_FL_ENC_RAW);
-      if (raw == nullptr) throw ToolError(display_name_ + ": zip entry " + std::to_string(i) +
-                                          " has no readable name");
+      if (raw == nullptr)
+        throw ToolError(display_name_ + ": zip entry " + std::to_string(i) +
+                        " has no readable name");
       const std::string name = raw;
       if (!seen.insert(name).second) {
-        throw ToolError(display_name_ + ": zip entry '" + name + "' appears twice");
+        throw ToolError(display_name_ + ": zip entry '" + printable(name) + "' appears twice");
       }
       if (i == 0) {
         // PyTorchStreamReader takes the archive prefix from the first entry.
         const size_t slash = name.find('/');
         if (slash == std::string::npos) {
-          throw ToolError(display_name_ + ": first zip entry '" + name +
+          throw ToolError(display_name_ + ": first zip entry '" + printable(name) +
                           "' has no folder; a torch.save zip keeps its records under one folder");
         }
         prefix_ = name.substr(0, slash + 1);
@@ -72,7 +74,7 @@ ZipArchive::~ZipArchive() {
 }
 
 std::string ZipArchive::place(const std::string& name) const {
-  return display_name_ + ": zip record '" + prefix_ + name + "'";
+  return display_name_ + ": zip record '" + printable(prefix_ + name) + "'";
 }
 
 std::vector<std::string> ZipArchive::record_names() const {
@@ -107,9 +109,8 @@ std::vector<uint8_t> ZipArchive::read_record(const std::string& name) const {
   }
   if (stat.encryption_method != ZIP_EM_NONE) throw ToolError(place(name) + " is encrypted");
   if (stat.comp_method != ZIP_CM_STORE) {
-    throw ToolError(place(name) + " is compressed (zip method " +
-                    std::to_string(stat.comp_method) +
-                    "); torch.save writes uncompressed (STORED) records only — save the file "
+    throw ToolError(place(name) + " is compressed (zip method " + std::to_string(stat.comp_method) +
+                    "); torch.save writes uncompressed (STORED) records only; save the file "
                     "again with torch.save, or re-zip it without compression (zip -0)");
   }
   // A STORED record cannot be larger than the archive; checked before allocating.

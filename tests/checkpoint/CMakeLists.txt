@@ -1,0 +1,22 @@
+# Tests of the exporter's checkpoint readers. Fixtures: fixtures/ (made by make_fixtures.py,
+# committed) and the real GOPS runs in ../shared/fixtures next to the project root.
+add_executable(test_checkpoint
+  test_main.cc
+  test_checkpoint_reader.cc
+  test_gops_run.cc
+  test_hostile_inputs_never_crash.cc
+  test_pickle_machine_limits.cc
+  test_pickle_refuses_globals.cc
+  test_safetensors_validation.cc
+  test_support.cc
+  test_torch_zip_refusals.cc
+  test_torch_zip_values.cc
+  test_torch_zip_views.cc
+)
+target_include_directories(test_checkpoint PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(test_checkpoint PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_checkpoint PRIVATE
+  FLIPNET_CHECKPOINT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint libzip::zip Catch2::Catch2)
+catch_discover_tests(test_checkpoint WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,125 @@
+# Exporter tests: unit tests (test_export, Catch2) and command-line tests of flipnet-export.
+if(NOT TARGET flipnet_export)
+  return()
+endif()
+
+add_library(flipnet_export_test_models STATIC test_models.cc)
+target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export)
+target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
+
+add_executable(test_export
+  test_main.cc
+  test_blob_writer_layout_crc_and_reproducibility.cc
+  test_c_array_header.cc
+  test_detection_finds_each_arch_prefix_and_norm.cc
+  test_gops_config_is_checked_against_weights.cc
+  test_gops_fixtures_export.cc
+  test_inconsistent_flags_are_errors.cc
+  test_reference_policy_follows_semantics.cc
+  test_runtime_follows_reference_on_exported_blobs.cc
+  test_self_test_vector.cc
+  test_spectral_kernel_matches_full_transforms.cc
+  test_spectral_norm_fold_matches_hand_computation.cc
+)
+target_link_libraries(test_export PRIVATE flipnet_export_test_models Catch2::Catch2)
+target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_export PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+catch_discover_tests(test_export TEST_PREFIX "export.")
+
+add_executable(make_test_checkpoint make_test_checkpoint.cc)
+target_link_libraries(make_test_checkpoint PRIVATE flipnet_export_test_models)
+
+# --- Command-line tests --------------------------------------------------------------------
+# Each runs in cli/; fixtures (checkpoints, a garbage file, a first blob) are made by setup tests.
+set(cli ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${cli})
+file(WRITE ${cli}/garbage.bin "this is not a checkpoint, nor a blob: just some text, long enough to fill a blob header\n")
+set(exporter $<TARGET_FILE:flipnet-export>)
+set(gops_runs ${PROJECT_SOURCE_DIR}/../shared/fixtures/gops)  # real GOPS runs, if present
+
+function(export_cli name)
+  cmake_parse_arguments(T "" "EXPECT;FIXTURE" "ARGS;NEEDS" ${ARGN})
+  add_test(NAME "export_cli.${name}" COMMAND ${exporter} ${T_ARGS} WORKING_DIRECTORY ${cli})
+  set_tests_properties("export_cli.${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${T_EXPECT}")
+  if(T_NEEDS)
+    set_tests_properties("export_cli.${name}" PROPERTIES FIXTURES_REQUIRED "${T_NEEDS}")
+  endif()
+  if(T_FIXTURE)
+    set_tests_properties("export_cli.${name}" PROPERTIES FIXTURES_SETUP "${T_FIXTURE}")
+  endif()
+endfunction()
+
+# A bad input: the message must match, and (second test) the exit status must be non-zero.
+function(export_cli_error name)
+  cmake_parse_arguments(T "" "EXPECT" "ARGS;NEEDS" ${ARGN})
+  export_cli("${name}" EXPECT "flipnet-export: error: .*${T_EXPECT}" ARGS ${T_ARGS} NEEDS ${T_NEEDS})
+  add_test(NAME "export_cli.${name}.exit_status" COMMAND ${exporter} ${T_ARGS}
+           WORKING_DIRECTORY ${cli})
+  set_tests_properties("export_cli.${name}.exit_status" PROPERTIES WILL_FAIL TRUE)
+  if(T_NEEDS)
+    set_tests_properties("export_cli.${name}.exit_status" PROPERTIES FIXTURES_REQUIRED "${T_NEEDS}")
+  endif()
+endfunction()
+
+foreach(kind flipnet2d flipnet-d2 flipnet1d lipsnet mlp)
+  add_test(NAME "export_cli.make_${kind}"
+           COMMAND make_test_checkpoint ${cli}/${kind}.safetensors ${kind})
+  set_tests_properties("export_cli.make_${kind}" PROPERTIES FIXTURES_SETUP cli_checkpoints)
+endforeach()
+
+export_cli("export_flipnet" EXPECT "wrote flipnet2d.flip: flipnet .*obs_len 4"
+  ARGS flipnet2d.safetensors -o flipnet2d.flip --activation gelu --force
+  NEEDS cli_checkpoints FIXTURE cli_blob)
+export_cli("inspect" EXPECT "LayerNorm.*self-test +7 steps.*pass.*arena [0-9]+ bytes.*source_sha256=[0-9a-f]+"
+  ARGS --inspect flipnet2d.flip NEEDS cli_blob)
+export_cli("c_array_from_a_blob" EXPECT "wrote flipnet2d.h"
+  ARGS flipnet2d.flip -o flipnet2d.h --c-array flipnet2d_model --force NEEDS cli_blob FIXTURE cli_header)
+add_test(NAME "export_cli.c_array_content" COMMAND ${CMAKE_COMMAND} -E cat ${cli}/flipnet2d.h)
+set_tests_properties("export_cli.c_array_content" PROPERTIES FIXTURES_REQUIRED cli_header
+  PASS_REGULAR_EXPRESSION "alignas\\(16\\) static const unsigned char flipnet2d_model\\[\\] = {.*flipnet2d_model_size = [0-9]+u;")
+export_cli("export_lipsnet_with_defaults" EXPECT "wrote lipsnet.flip: lipsnet"
+  ARGS lipsnet.safetensors -o lipsnet.flip --force NEEDS cli_checkpoints)
+export_cli("export_1_d_flipnet_with_obs_len" EXPECT "wrote flipnet1d.flip: flipnet .*obs_len 6"
+  ARGS flipnet1d.safetensors -o flipnet1d.flip --activation relu --obs-len 6 --force NEEDS cli_checkpoints)
+if(EXISTS ${gops_runs}/ddpg_gym_pendulum/config.json)
+  export_cli("export_a_gops_run" EXPECT "wrote pendulum.flip: mlp .*prefix 'policy.'.*action_dim 1"
+    ARGS ${gops_runs}/ddpg_gym_pendulum -o pendulum.flip --force)
+  export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
+    ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
+endif()
+
+export_cli_error("no_arguments" EXPECT "no checkpoint given")
+export_cli_error("missing_checkpoint" EXPECT "no_such_file.pt" ARGS no_such_file.pt -o x.flip)
+export_cli_error("garbage_checkpoint" EXPECT "garbage.bin" ARGS garbage.bin -o x.flip)
+export_cli_error("existing_output_without_force" EXPECT "flipnet2d.flip already exists; pass --force"
+  ARGS flipnet2d.safetensors -o flipnet2d.flip --activation gelu NEEDS cli_blob)
+export_cli_error("missing_o_flag" EXPECT "pass -o" ARGS flipnet2d.safetensors NEEDS cli_checkpoints)
+export_cli_error("unknown_arch" EXPECT "--arch: unknown value 'cnn'"
+  ARGS mlp.safetensors -o x.flip --arch cnn NEEDS cli_checkpoints)
+export_cli_error("unknown_activation" EXPECT "--activation: unknown activation 'swish'"
+  ARGS mlp.safetensors -o x.flip --activation swish NEEDS cli_checkpoints)
+export_cli_error("unknown_option" EXPECT "--frobnicate" ARGS mlp.safetensors -o x.flip --frobnicate)
+export_cli_error("action_low_without_action_high" EXPECT "--action-low needs --action-high"
+  ARGS mlp.safetensors -o x.flip --activation relu --action-low -1,-1 NEEDS cli_checkpoints)
+export_cli_error("fft_with_arch_mlp" EXPECT "--fft applies only to FlipNet.*--arch mlp"
+  ARGS mlp.safetensors -o x.flip --arch mlp --fft 2d NEEDS cli_checkpoints)
+export_cli_error("norm_with_fft_1d" EXPECT "--norm layer conflicts with --fft 1d"
+  ARGS flipnet1d.safetensors -o x.flip --fft 1d --norm layer NEEDS cli_checkpoints)
+export_cli_error("output_map_limits_without_limits" EXPECT "--output-map limits needs action limits"
+  ARGS flipnet2d.safetensors -o x.flip --activation gelu --output-map limits NEEDS cli_checkpoints)
+export_cli_error("wrong_obs_scale_count" EXPECT "--obs-scale has 2 values.*obs_dim 3"
+  ARGS mlp.safetensors -o x.flip --activation relu --obs-scale 1,2 NEEDS cli_checkpoints)
+export_cli_error("flipnet_without_activation" EXPECT "FlipNet.py has no default hidden activation"
+  ARGS flipnet2d.safetensors -o x.flip NEEDS cli_checkpoints)
+export_cli_error("ambiguous_fft_shape" EXPECT "fits both.*--fft"
+  ARGS flipnet-d2.safetensors -o x.flip --activation gelu NEEDS cli_checkpoints)
+export_cli_error("1_d_kernel_without_obs_len" EXPECT "pass --obs-len"
+  ARGS flipnet1d.safetensors -o x.flip --activation gelu NEEDS cli_checkpoints)
+export_cli_error("c_array_to_a_non_header" EXPECT "must end in .h"
+  ARGS mlp.safetensors -o x.flip --c-array model NEEDS cli_checkpoints)
+export_cli_error("bad_c_array_name" EXPECT "not a usable C identifier"
+  ARGS mlp.safetensors -o x.h --c-array 9lives NEEDS cli_checkpoints)
+export_cli_error("inspect_garbage" EXPECT "garbage.bin: not a valid FlipNet blob: not a FlipNet blob \\(bad magic\\)"
+  ARGS --inspect garbage.bin)
+export_cli_error("inspect_with_extra_arguments" EXPECT "--inspect takes only the blob"
+  ARGS --inspect flipnet2d.flip -o y.flip NEEDS cli_blob)

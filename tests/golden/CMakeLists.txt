@@ -1,0 +1,47 @@
+# Golden equivalence with PyTorch: one CTest per case of manifest.json (written by generate.py),
+# each run through the real command-line tools.
+add_executable(compare_actions compare_actions.cc)
+target_compile_options(compare_actions PRIVATE ${FLIPNET_WARNINGS})
+
+set(manifest_path ${CMAKE_CURRENT_SOURCE_DIR}/manifest.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+file(READ ${manifest_path} manifest)
+string(JSON case_count LENGTH "${manifest}")
+math(EXPR last "${case_count} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${manifest}" ${i} name)
+  string(JSON checkpoint GET "${manifest}" ${i} checkpoint)
+  string(JSON observations GET "${manifest}" ${i} observations)
+  string(JSON expected GET "${manifest}" ${i} expected_actions)
+  string(JSON tolerance GET "${manifest}" ${i} tolerance)
+  string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
+  set(args "")
+  if(arg_count GREATER 0)
+    math(EXPR last_arg "${arg_count} - 1")
+    foreach(a RANGE ${last_arg})
+      string(JSON value GET "${manifest}" ${i} export_args ${a})
+      list(APPEND args "${value}")
+    endforeach()
+  endif()
+  string(REPLACE ";" "|" args_joined "${args}")  # a list cannot cross -D intact
+  add_test(NAME golden.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
+      -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cases -DNAME=${name} -DCHECKPOINT=${checkpoint}
+      "-DARGS=${args_joined}" -DOBSERVATIONS=${observations} -DEXPECTED=${expected}
+      -DTOLERANCE=${tolerance} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_case.cmake)
+  set_tests_properties(golden.${name} PROPERTIES LABELS golden)
+endforeach()
+
+# Streaming properties on the golden checkpoints, exported in-process.
+add_executable(test_golden_streaming
+  test_main.cc
+  test_incremental_filter_matches_full_recompute.cc
+  test_million_steps_allocate_nothing.cc
+)
+target_compile_options(test_golden_streaming PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_golden_streaming PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+target_link_libraries(test_golden_streaming PRIVATE flipnet_export flipnet_allocation_counter
+  Catch2::Catch2)
+catch_discover_tests(test_golden_streaming TEST_PREFIX "golden." PROPERTIES LABELS golden)

@@ -1,0 +1,42 @@
+# flipnet-export: a host tool (exceptions allowed). Everything but main.cc is the library
+# flipnet_export, which the tests link.
+if(NOT TARGET flipnet_checkpoint)
+  message(WARNING "flipnet_checkpoint (tools/export/checkpoint) is missing: flipnet-export is not built")
+  return()
+endif()
+
+add_library(flipnet_export STATIC
+  activation_math.cc
+  activation_names.cc
+  batch_norm_fold.cc
+  blob_plan.cc
+  blob_writer.cc
+  c_array.cc
+  dense_chain.cc
+  dft.cc
+  export_options.cc
+  exporter.cc
+  file_io.cc
+  flipnet_filter.cc
+  gops_settings.cc
+  inspect.cc
+  key_layout.cc
+  model_detection.cc
+  number_format.cc
+  output_map.cc
+  reference_policy.cc
+  runtime_check.cc
+  self_test.cc
+  spectral_kernel.cc
+  spectral_norm.cc
+  tensor_access.cc
+)
+# Includes are written from the repository root ("tools/export/model_spec.h").
+target_include_directories(flipnet_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_runtime
+                      nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(flipnet-export main.cc)
+target_compile_options(flipnet-export PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet-export PRIVATE flipnet_export)

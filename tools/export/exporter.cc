@@ -1,0 +1,57 @@
+#include "tools/export/exporter.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "tools/common/tool_error.h"
+#include "tools/export/blob_plan.h"
+#include "tools/export/blob_writer.h"
+#include "tools/export/model_detection.h"
+#include "tools/export/number_format.h"
+#include "tools/export/runtime_check.h"
+#include "tools/export/self_test.h"
+
+namespace flipnet::tools {
+
+ExportResult export_from_source(const CheckpointSource& source, const ExportOptions& options) {
+  if (!options.iteration_file.empty() && !source.gops)
+    throw ToolError("--iteration-file applies only to a GOPS run directory, but " + source.path +
+                    " was read as " + source.format);
+  ExportResult result;
+  result.spec = build_model_spec(source, options, &result.warnings);
+  const SelfTestVector self_test = make_self_test(result.spec);
+  result.blob = write_blob(result.spec, self_test);
+  const RuntimeCheck check = check_with_runtime(result.blob.data(), result.blob.size());
+  if (check.open.ok() && check.prepare.ok() && check.arena_bytes == 0)
+    throw ToolError("the runtime cannot run this model: Policy::arena_bytes is 0 (obs_dim " +
+                    std::to_string(result.spec.obs_dim) + ", obs_len " +
+                    std::to_string(result.spec.obs_len) + ": FFT length not supported)");
+  if (!check.ok())
+    throw ToolError("internal error: the runtime refuses the exported blob (" +
+                    check.first_error() +
+                    "); nothing was written. This is a bug in the exporter or the runtime: please "
+                    "report it with the checkpoint and flags");
+  result.runtime_worst_error = check.worst_error;
+  return result;
+}
+
+ExportResult export_blob(const ExportOptions& options) {
+  check_flag_combinations(options);  // before the (possibly slow) read
+  const CheckpointSource source = read_checkpoint(options.input, options.iteration_file);
+  return export_from_source(source, options);
+}
+
+std::string describe_export(const ExportResult& r) {
+  const ModelSpec& s = r.spec;
+  uint32_t crc = 0;
+  std::memcpy(&crc, r.blob.data() + 32, sizeof crc);
+  char crc_text[16];
+  std::snprintf(crc_text, sizeof crc_text, "0x%08x", crc);
+  return std::string(architecture_name(s.architecture)) + " (" + s.source.layout + "), obs_dim " +
+         std::to_string(s.obs_dim) + ", obs_len " + std::to_string(s.obs_len) + ", action_dim " +
+         std::to_string(s.action_dim) + ", " + std::to_string(s.policy.size()) +
+         " policy layers, " + std::to_string(r.blob.size()) + " bytes, CRC-32 " + crc_text +
+         ", runtime self-test error " + format_float(r.runtime_worst_error);
+}
+
+}  // namespace flipnet::tools

@@ -1,0 +1,99 @@
+#include "tools/export/file_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "runtime/blob_format.h"
+#include "tools/common/tool_error.h"
+
+namespace flipnet::tools {
+namespace {
+
+std::string os_error() {
+  return std::strerror(errno);
+}
+
+void write_all(int fd, const uint8_t* data, size_t size, const std::string& path) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw ToolError("cannot write " + path + ": " + os_error());
+    data += n;
+    size -= static_cast<size_t>(n);
+  }
+}
+
+void write_bytes(const std::string& path, const uint8_t* data, size_t size, bool force) {
+  struct stat st {};
+  if (!force && ::stat(path.c_str(), &st) == 0)
+    throw ToolError("output " + path + " already exists; pass --force to overwrite it");
+  if (force && ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw ToolError("output " + path + " is a directory");
+  std::string temp = path + ".tmp-XXXXXX";
+  const int fd = ::mkstemp(&temp[0]);
+  if (fd < 0) throw ToolError("cannot create a temporary file beside " + path + ": " + os_error());
+  try {
+    write_all(fd, data, size, temp);
+    if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0)
+      throw ToolError("cannot write " + temp + ": " + os_error());
+    if (::close(fd) != 0) throw ToolError("cannot write " + temp + ": " + os_error());
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    throw;
+  }
+  if (force) {
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+      const std::string error = os_error();
+      ::unlink(temp.c_str());
+      throw ToolError("cannot move " + temp + " to " + path + ": " + error);
+    }
+    return;
+  }
+  if (::link(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    if (error == EEXIST)
+      throw ToolError("output " + path + " already exists; pass --force to overwrite it");
+    throw ToolError("cannot create " + path + ": " + std::strerror(error));
+  }
+  ::unlink(temp.c_str());
+}
+
+}  // namespace
+
+std::vector<uint8_t> read_whole_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw ToolError("cannot read " + path + ": " + os_error());
+  if (S_ISDIR(st.st_mode)) throw ToolError("cannot read " + path + ": it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ToolError("cannot read " + path + ": " + os_error());
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+}
+
+bool looks_like_blob(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  std::ifstream in(path, std::ios::binary);
+  char magic[sizeof blob::kMagic] = {};
+  in.read(magic, sizeof magic);
+  return in.gcount() == sizeof magic && std::memcmp(magic, blob::kMagic, sizeof magic) == 0;
+}
+
+void write_file_atomically(const std::string& path, const std::string& bytes, bool force) {
+  write_bytes(path, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), force);
+}
+
+void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes, bool force) {
+  write_bytes(path, bytes.data(), bytes.size(), force);
+}
+
+}  // namespace flipnet::tools

@@ -1,0 +1,22 @@
+// Files for the host tool: whole-file reads, and writes that never leave a half-written output
+// and never replace an existing one unless asked (--force).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace flipnet::tools {
+
+std::vector<uint8_t> read_whole_file(const std::string& path);  // ToolError if unreadable
+
+// Does the file start with the blob magic "FLIPNET\0"? False if unreadable or shorter.
+bool looks_like_blob(const std::string& path);
+
+// Writes `bytes` to a temporary file beside `path`, flushes it to disk, then moves it into place:
+// with `force` by rename() (replacing any file), without by link() (which fails if `path`
+// exists, so even a file created meanwhile is never overwritten). Throws ToolError.
+void write_file_atomically(const std::string& path, const std::string& bytes, bool force);
+void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes, bool force);
+
+}  // namespace flipnet::tools
