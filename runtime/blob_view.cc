@@ -87,8 +87,11 @@ Status check_tensor(const blob::TensorRecord& t, uint32_t i, const blob::Section
 Status BlobView::open(ByteSpan bytes, BlobView* out) {
   if (out == nullptr) return Status::Error(ErrorCode::kBadArgument, "BlobView::open output");
   *out = BlobView();
-  if (bytes.data == nullptr || bytes.size < sizeof(blob::Header))
-    return Status::Error(ErrorCode::kBlobTooSmall, "header");
+  // Magic first, so that a file which is no blob at all is called that, not "truncated".
+  if (bytes.data == nullptr || bytes.size < sizeof blob::kMagic ||
+      std::memcmp(bytes.data, blob::kMagic, sizeof blob::kMagic) != 0)
+    return Status::Error(ErrorCode::kBadMagic, "header");
+  if (bytes.size < sizeof(blob::Header)) return Status::Error(ErrorCode::kBlobTooSmall, "header");
   if (reinterpret_cast<uintptr_t>(bytes.data) % blob::kBlobAlignment != 0)
     return Status::Error(ErrorCode::kBlobMisaligned, "blob start");
   const auto& h = *reinterpret_cast<const blob::Header*>(bytes.data);

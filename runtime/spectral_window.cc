@@ -16,16 +16,14 @@ Status SpectralWindow::init(const Model& model, Arena& arena) {
   float* scratch = arena.allocate<float>(model.obs_dim);
   const size_t fft_bytes = RealFft::required_bytes(model.obs_dim);
   if (fft_bytes == 0) return Status::Error(ErrorCode::kFftUnsupported, "obs_dim", model.obs_dim);
-  MutableByteSpan forward_memory = arena.allocate_span(fft_bytes);
-  MutableByteSpan inverse_memory = arena.allocate_span(fft_bytes);
+  MutableByteSpan fft_memory = arena.allocate_span(fft_bytes);
   if (arena.is_measuring() || arena.overflowed()) return Status::Ok();  // caller checks size
 
-  FLIPNET_RETURN_IF_ERROR(forward_.init(model.obs_dim, forward_memory));
-  FLIPNET_RETURN_IF_ERROR(inverse_.init(model.obs_dim, inverse_memory));
+  FLIPNET_RETURN_IF_ERROR(fft_.init(model.obs_dim, fft_memory));
   // Zero padding means zero network inputs, which the norm still maps (LayerNorm: to its bias).
   for (uint32_t i = 0; i < model.obs_dim; ++i) scratch[i] = 0.0f;
   normalize_row(model, scratch, scratch);
-  forward_.forward(scratch, zero_spectrum_);
+  fft_.forward(scratch, zero_spectrum_);
   reset();
   return Status::Ok();
 }
@@ -38,7 +36,7 @@ void SpectralWindow::reset() {
 void SpectralWindow::push(const float* row) {
   const uint32_t slot = ring_.advance();
   ComplexFloat* spectrum = spectra_ + size_t{slot} * bins_;
-  forward_.forward(row, spectrum);
+  fft_.forward(row, spectrum);
   if (ring_.count == 1 && model_->window_pad == blob::WindowPad::kFirst) {
     for (uint32_t v = 0; v < bins_; ++v) pad_spectrum_[v] = spectrum[v];
   }
@@ -57,7 +55,7 @@ void SpectralWindow::filtered_row(float* out) {
       sum_[v].im += s[v].re * g[v].im + s[v].im * g[v].re;
     }
   }
-  inverse_.inverse(sum_, out);
+  fft_.inverse(sum_, out);
 }
 
 }  // namespace flipnet

@@ -7,7 +7,7 @@ namespace flipnet {
 const char* error_message(ErrorCode code) {
   switch (code) {
     case ErrorCode::kOk: return "ok";
-    case ErrorCode::kBlobTooSmall: return "blob is smaller than its header says";
+    case ErrorCode::kBlobTooSmall: return "blob is truncated: shorter than its header or size field";
     case ErrorCode::kBlobMisaligned: return "blob is not aligned to 16 bytes in memory";
     case ErrorCode::kBadMagic: return "not a FlipNet blob (bad magic)";
     case ErrorCode::kUnsupportedVersion: return "unsupported blob format version";

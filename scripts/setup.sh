@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libkissfft-dev catch2
-  nlohmann-json3-dev libcli11-dev libzip-dev libssl-dev
+  nlohmann-json3-dev libcli11-dev libzip-dev zipcmp zipmerge ziptool libssl-dev
 )
 for arg in "$@"; do
   case "$arg" in

@@ -42,7 +42,7 @@ TEST_CASE("every truncation of a blob is refused", "[blob]") {
     const auto status = BlobView::open(f.prefix(n), &view);
     INFO("prefix " << n);
     REQUIRE_FALSE(status.ok());
-    CHECK((status.code == ErrorCode::kBlobTooSmall || n < 64));
+    CHECK(status.code == (n < 8 ? ErrorCode::kBadMagic : ErrorCode::kBlobTooSmall));
   }
 }
 

@@ -36,7 +36,10 @@ size_t stop_counting_allocations() {
 }  // namespace flipnet::testing
 
 #ifdef FLIPNET_UNDER_ASAN
-#include <sanitizer/allocator_interface.h>
+// Declared here rather than from <sanitizer/allocator_interface.h>, which GCC 12 does not ship;
+// both GCC's and clang's ASan runtimes export it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, size_t), void (*free_hook)(const volatile void*));
 namespace {
 void on_malloc(const volatile void*, size_t) { note_allocation(); }
 void on_free(const volatile void*) {}

@@ -1,0 +1,50 @@
+# Command-line behaviour of flipnet-replay that a user meets: bad rows stop it with the line
+# number and a non-zero exit and leave no partial output; an existing output is never overwritten
+# without --force. Variables: REPLAY, BLOB, WORK_DIR.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(expect_failure name input pattern)
+  file(WRITE "${WORK_DIR}/${name}.csv" "${input}")
+  execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/${name}.csv"
+    --output "${WORK_DIR}/${name}.out.csv" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "${name}: exit status 0, expected a failure")
+  endif()
+  if(NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
+  endif()
+  if(EXISTS "${WORK_DIR}/${name}.out.csv" OR EXISTS "${WORK_DIR}/${name}.out.csv.partial")
+    message(FATAL_ERROR "${name}: left partial output behind")
+  endif()
+endfunction()
+
+expect_failure(wrong_count "0.1,0.2\n0.1,0.2,0.3\n" "${WORK_DIR}/wrong_count.csv:2: expected 2 values")
+expect_failure(not_a_number "0.1,0.2\n0.3,x\n" "not_a_number.csv:2: field 2: not a number")
+expect_failure(nan "nan,0.2\n" "nan.csv:1: field 1: value is NaN")
+expect_failure(infinity "0.1,-inf\n" "infinity.csv:1: field 2: value is NaN or infinite")
+
+# A blob that is not one: the runtime's own message, non-zero exit.
+file(WRITE "${WORK_DIR}/garbage.flip" "this is not a blob, not even close to one...................")
+execute_process(COMMAND "${REPLAY}" "${WORK_DIR}/garbage.flip" --input "${WORK_DIR}/nan.csv"
+  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(rc EQUAL 0 OR NOT err MATCHES "bad magic")
+  message(FATAL_ERROR "garbage blob: rc ${rc}, '${err}'")
+endif()
+
+# Good input works; then the same output path is refused without --force, kept intact.
+file(WRITE "${WORK_DIR}/good.csv" "0.1,0.2\n0.3,0.4\n")
+execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
+  RESULT_VARIABLE rc)
+file(READ "${WORK_DIR}/good.out.csv" first)
+execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(READ "${WORK_DIR}/good.out.csv" second)
+if(rc EQUAL 0 OR NOT err MATCHES "exists; pass --force" OR NOT first STREQUAL second)
+  message(FATAL_ERROR "existing output: rc ${rc}, '${err}'")
+endif()
+string(REGEX MATCHALL "\n" lines "${first}")
+list(LENGTH lines line_count)
+if(NOT line_count EQUAL 2)
+  message(FATAL_ERROR "expected 2 action rows, got '${first}'")
+endif()
