@@ -15,6 +15,8 @@ add_library(flipnet_runtime STATIC
 )
 target_include_directories(flipnet_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
-# Eigen must never allocate on the control path; in debug builds it asserts if it tries.
-target_compile_definitions(flipnet_runtime PUBLIC EIGEN_MPL2_ONLY EIGEN_NO_AUTOMATIC_RESIZING)
+# Eigen must never allocate: with EIGEN_NO_MALLOC any Eigen heap call asserts (builds without
+# NDEBUG); the allocation-counting tests prove it in every build.
+target_compile_definitions(flipnet_runtime PUBLIC EIGEN_MPL2_ONLY)
+target_compile_definitions(flipnet_runtime PRIVATE EIGEN_NO_MALLOC)
 target_link_libraries(flipnet_runtime PUBLIC Eigen3::Eigen kissfft::kissfft-float)

@@ -17,6 +17,13 @@ constexpr uint32_t kAlignment = 16;
 // Callers must hand the blob at an address aligned to this.
 constexpr uint32_t kBlobAlignment = 16;
 constexpr uint32_t kMaxLayers = 16;  // per network (policy or K)
+// No model uses more tensors than this (2 per layer of two networks, plus the singletons); the
+// cap keeps a hostile directory from making validation quadratic in a huge count.
+constexpr uint32_t kMaxTensors = 4 * kMaxLayers + 16;
+
+constexpr uint64_t align_to_blob(uint64_t value) {
+  return (value + kAlignment - 1) / kAlignment * kAlignment;
+}
 
 struct Header {
   char magic[8];
@@ -99,11 +106,11 @@ struct ModelRecord {
   uint32_t window_pad;
   uint32_t output_map;
   uint32_t lipschitz_k;
-  uint32_t policy_layer_count;  // layers of the policy MLP (LipsNet: of f)
-  uint32_t k_layer_count;       // layers of LipsNet's local K network, else 0
-  float lips_eps;               // LipsNet: action = K f / (||J_f||_F + lips_eps)
-  float norm_eps;               // LayerNorm epsilon
-  float self_test_tolerance;    // |a - e| <= tol * max(1, |e|) per action
+  uint32_t policy_layer_count;   // layers of the policy MLP (LipsNet: of f)
+  uint32_t k_layer_count;        // layers of LipsNet's local K network, else 0
+  float lips_eps;                // LipsNet: action = K f / (||J_f||_F + lips_eps)
+  float norm_eps;                // LayerNorm epsilon
+  float self_test_tolerance;     // |a - e| <= tol * max(1, |e|) per action
   uint32_t source_architecture;  // SourceArchitecture, informational
   uint32_t reserved[16];
 };
@@ -122,16 +129,16 @@ struct LayerRecord {
 enum class DataType : uint32_t { kFloat32 = 1, kComplex64 = 2 /* (re, im) float pairs */ };
 
 enum class TensorRole : uint32_t {
-  kLayerWeight = 1,     // (outputs, inputs) row-major, of layer (network, index)
-  kLayerBias = 2,       // (outputs, 1)
-  kInputScale = 3,      // (obs_dim, 1): model input = (observation + shift) * scale
-  kInputShift = 4,      // (obs_dim, 1)
-  kNormScale = 5,       // (obs_dim, 1)
-  kNormShift = 6,       // (obs_dim, 1)
-  kSpectralKernel = 7,  // complex (obs_len, obs_dim/2+1): G of docs/blob-format.md, pre-scaled
-  kTemporalTaps = 8,    // (obs_len, obs_dim): y[d] = sum_t taps[t][d] * window[t][d]
-  kActionLow = 9,       // (action_dim, 1)
-  kActionHigh = 10,     // (action_dim, 1)
+  kLayerWeight = 1,         // (outputs, inputs) row-major, of layer (network, index)
+  kLayerBias = 2,           // (outputs, 1)
+  kInputScale = 3,          // (obs_dim, 1): model input = (observation + shift) * scale
+  kInputShift = 4,          // (obs_dim, 1)
+  kNormScale = 5,           // (obs_dim, 1)
+  kNormShift = 6,           // (obs_dim, 1)
+  kSpectralKernel = 7,      // complex (obs_len, obs_dim/2+1): G of docs/blob-format.md, pre-scaled
+  kTemporalTaps = 8,        // (obs_len, obs_dim): y[d] = sum_t taps[t][d] * window[t][d]
+  kActionLow = 9,           // (action_dim, 1)
+  kActionHigh = 10,         // (action_dim, 1)
   kLipschitzConstant = 11,  // (1, 1): LipsNet global K, softplus already applied
   kSelfTestInput = 12,      // (steps, obs_dim): raw observations fed in order from reset
   kSelfTestOutput = 13,     // (1, action_dim): the action after the last of them

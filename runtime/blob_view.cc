@@ -10,7 +10,9 @@ namespace {
 
 constexpr uint32_t kMaxSections = 64;
 
-bool is_aligned(uint64_t value) { return value % blob::kAlignment == 0; }
+bool is_aligned(uint64_t value) {
+  return value % blob::kAlignment == 0;
+}
 
 // [offset, offset + bytes) inside [0, total)? Computed in 64 bits so no sum can wrap.
 bool in_bounds(uint64_t offset, uint64_t bytes, uint64_t total) {
@@ -19,14 +21,6 @@ bool in_bounds(uint64_t offset, uint64_t bytes, uint64_t total) {
 
 bool overlaps(uint64_t a, uint64_t a_bytes, uint64_t b, uint64_t b_bytes) {
   return a < b + b_bytes && b < a + a_bytes;
-}
-
-uint32_t blob_crc(ByteSpan bytes) {
-  static const uint8_t kZeros[4] = {0, 0, 0, 0};
-  uint32_t crc = crc32_update(0, bytes.data, blob::kCrcFieldOffset);
-  crc = crc32_update(crc, kZeros, sizeof kZeros);
-  const size_t rest = blob::kCrcFieldOffset + sizeof kZeros;
-  return crc32_update(crc, bytes.data + rest, bytes.size - rest);
 }
 
 Status check_header(ByteSpan bytes, const blob::Header& h) {
@@ -39,9 +33,14 @@ Status check_header(ByteSpan bytes, const blob::Header& h) {
   if (h.header_bytes != sizeof(blob::Header))
     return Status::Error(ErrorCode::kSizeMismatch, "header size");
   if (h.blob_bytes > bytes.size) return Status::Error(ErrorCode::kBlobTooSmall, "header blob size");
-  if (h.blob_bytes != bytes.size) return Status::Error(ErrorCode::kSizeMismatch, "header blob size");
+  if (h.blob_bytes != bytes.size)
+    return Status::Error(ErrorCode::kSizeMismatch, "header blob size");
   if (h.flags != 0) return Status::Error(ErrorCode::kUnknownEnumValue, "header flags");
-  if (blob_crc(bytes) != h.crc32) return Status::Error(ErrorCode::kCrcMismatch, "whole blob");
+  for (uint8_t b : h.reserved) {
+    if (b != 0) return Status::Error(ErrorCode::kUnknownEnumValue, "header reserved bytes");
+  }
+  if (blob_checksum(bytes.data, bytes.size) != h.crc32)
+    return Status::Error(ErrorCode::kCrcMismatch, "whole blob");
   return Status::Ok();
 }
 
@@ -51,15 +50,18 @@ bool is_known_kind(uint32_t kind) {
     case blob::SectionKind::kLayers:
     case blob::SectionKind::kTensors:
     case blob::SectionKind::kWeights:
-    case blob::SectionKind::kMetadata: return true;
+    case blob::SectionKind::kMetadata:
+      return true;
   }
   return false;
 }
 
 uint32_t element_bytes(uint32_t dtype) {
   switch (static_cast<blob::DataType>(dtype)) {
-    case blob::DataType::kFloat32: return 4;
-    case blob::DataType::kComplex64: return 8;
+    case blob::DataType::kFloat32:
+      return 4;
+    case blob::DataType::kComplex64:
+      return 8;
   }
   return 0;
 }
@@ -71,8 +73,7 @@ Status check_tensor(const blob::TensorRecord& t, uint32_t i, const blob::Section
   const uint64_t expected = uint64_t{t.rows} * t.cols * element;
   if (expected != t.bytes) return Status::Error(ErrorCode::kSizeMismatch, "tensor bytes", i);
   if (!is_aligned(t.offset)) return Status::Error(ErrorCode::kTensorMisaligned, "tensor", i);
-  if (t.offset < weights.offset ||
-      !in_bounds(t.offset - weights.offset, t.bytes, weights.bytes))
+  if (t.offset < weights.offset || !in_bounds(t.offset - weights.offset, t.bytes, weights.bytes))
     return Status::Error(ErrorCode::kTensorOutOfBounds, "tensor", i);
   const float* values = reinterpret_cast<const float*>(base + t.offset);
   const uint64_t floats = t.bytes / sizeof(float);
@@ -124,7 +125,8 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
       if ((s.kind & blob::kOptionalSectionBit) != 0) continue;  // a newer optional section
       return Status::Error(ErrorCode::kUnknownSection, "section", i);
     }
-    const uint32_t slot = s.kind == static_cast<uint32_t>(blob::SectionKind::kMetadata) ? 0 : s.kind;
+    const uint32_t slot =
+        s.kind == static_cast<uint32_t>(blob::SectionKind::kMetadata) ? 0 : s.kind;
     if (found[slot] != nullptr) return Status::Error(ErrorCode::kSectionDuplicate, "section", i);
     found[slot] = &s;
   }
@@ -139,12 +141,18 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
   if (weights == nullptr) return Status::Error(ErrorCode::kSectionMissing, "weights section");
   if (model->bytes != sizeof(blob::ModelRecord) || model->count != 1)
     return Status::Error(ErrorCode::kSizeMismatch, "model section");
+  if (weights->count != 0) return Status::Error(ErrorCode::kSizeMismatch, "weights section count");
+  if (layers->count > 2 * blob::kMaxLayers)
+    return Status::Error(ErrorCode::kTooManyLayers, "layers section", layers->count);
+  if (tensors->count > blob::kMaxTensors)
+    return Status::Error(ErrorCode::kBadDimension, "tensor count", tensors->count);
   if (uint64_t{layers->count} * sizeof(blob::LayerRecord) != layers->bytes)
     return Status::Error(ErrorCode::kSizeMismatch, "layers section");
   if (uint64_t{tensors->count} * sizeof(blob::TensorRecord) != tensors->bytes)
     return Status::Error(ErrorCode::kSizeMismatch, "tensors section");
 
-  const auto* tensor_records = reinterpret_cast<const blob::TensorRecord*>(bytes.data + tensors->offset);
+  const auto* tensor_records =
+      reinterpret_cast<const blob::TensorRecord*>(bytes.data + tensors->offset);
   for (uint32_t i = 0; i < tensors->count; ++i) {
     FLIPNET_RETURN_IF_ERROR(check_tensor(tensor_records[i], i, *weights, bytes.data));
   }
@@ -157,7 +165,8 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
   out->tensors_ = tensor_records;
   out->tensor_count_ = tensors->count;
   if (const auto* meta = found[0]) {
-    out->metadata_ = Span<const char>(reinterpret_cast<const char*>(bytes.data + meta->offset), meta->bytes);
+    out->metadata_ =
+        Span<const char>(reinterpret_cast<const char*>(bytes.data + meta->offset), meta->bytes);
   }
   return Status::Ok();
 }

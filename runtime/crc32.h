@@ -11,4 +11,8 @@ namespace flipnet {
 // Feed bytes in pieces: state starts at 0 and the final state is the CRC.
 uint32_t crc32_update(uint32_t crc, const uint8_t* data, size_t size);
 
+// The blob's checksum: CRC-32 over all `size` bytes with the header's crc32 field read as zero
+// (docs/blob-format.md). The writer stores it, BlobView::open recomputes it. size >= 64.
+uint32_t blob_checksum(const uint8_t* blob, size_t size);
+
 }  // namespace flipnet

@@ -28,7 +28,7 @@ class LipschitzHead {
   float* slopes_ = nullptr;  // act'(pre), same layout
   float* row_ = nullptr;     // a Jacobian row being carried back (widest layer)
   float* row_next_ = nullptr;
-  float* ping_ = nullptr;    // K network scratch
+  float* ping_ = nullptr;  // K network scratch
   float* pong_ = nullptr;
   uint32_t offsets_[blob::kMaxLayers] = {};
   float last_jacobian_norm_ = 0.0f;

@@ -11,7 +11,9 @@ using blob::TensorRole;
 constexpr uint32_t kMaxDimension = 65536;
 constexpr uint32_t kMaxWindow = 4096;
 
-bool finite_positive(float x) { return std::isfinite(x) && x > 0.0f; }
+bool finite_positive(float x) {
+  return std::isfinite(x) && x > 0.0f;
+}
 
 // Tensors are looked up by (role, network, index); each may appear once, and every tensor in the
 // directory must be one the model uses, so nothing in a blob is silently ignored.
@@ -41,7 +43,8 @@ class TensorClaims {
     if (out->record == nullptr) {
       return required ? Status::Error(ErrorCode::kTensorMissing, what, index) : Status::Ok();
     }
-    if (out->rows != rows || out->cols != cols || out->record->dtype != static_cast<uint32_t>(dtype))
+    if (out->rows != rows || out->cols != cols ||
+        out->record->dtype != static_cast<uint32_t>(dtype))
       return Status::Error(ErrorCode::kShapeMismatch, what, index);
     ++claimed_;
     return Status::Ok();
@@ -78,6 +81,9 @@ Status check_enums(const blob::ModelRecord& m) {
   if (m.lipschitz_k > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "Lipschitz K");
   if (m.source_architecture < 1 || m.source_architecture > 4)
     return Status::Error(ErrorCode::kUnknownEnumValue, "source architecture");
+  for (uint32_t word : m.reserved) {
+    if (word != 0) return Status::Error(ErrorCode::kUnknownEnumValue, "model reserved fields");
+  }
   return Status::Ok();
 }
 
@@ -92,8 +98,8 @@ Status check_combination(const Model& m) {
     return Status::Error(ErrorCode::kBadDimension, "obs_len");
   if (flipnet != (m.filter != blob::FilterKind::kNone))
     return Status::Error(ErrorCode::kShapeMismatch, "filter: FlipNet needs one, others none");
-  if (!flipnet && m.input_norm != blob::InputNorm::kNone)
-    return Status::Error(ErrorCode::kShapeMismatch, "input norm without a FlipNet filter");
+  if (m.filter != blob::FilterKind::kSpectral2d && m.input_norm != blob::InputNorm::kNone)
+    return Status::Error(ErrorCode::kShapeMismatch, "input norm without the 2-D filter");
   if (lipsnet != (m.lipschitz_k != blob::LipschitzK::kNone))
     return Status::Error(ErrorCode::kShapeMismatch, "Lipschitz K: LipsNet needs one, others none");
   if (lipsnet && !finite_positive(m.lips_eps))
@@ -115,6 +121,7 @@ Status take_layers(const BlobView& view, TensorClaims* claims, blob::Network net
     if (rec.network != static_cast<uint32_t>(network)) continue;
     if (rec.index != found) return Status::Error(ErrorCode::kShapeMismatch, name, rec.index);
     if (found == count) return Status::Error(ErrorCode::kTooManyLayers, name, rec.index);
+    if (rec.reserved != 0) return Status::Error(ErrorCode::kUnknownEnumValue, "layer reserved", r);
     if (!is_known_activation(rec.activation))
       return Status::Error(ErrorCode::kUnknownEnumValue, "layer activation", r);
     const uint32_t expected_in = found == 0 ? inputs : layers[found - 1].outputs;
@@ -122,8 +129,8 @@ Status take_layers(const BlobView& view, TensorClaims* claims, blob::Network net
       return Status::Error(ErrorCode::kShapeMismatch, name, found);
     TensorView w, b;
     FLIPNET_RETURN_IF_ERROR(claims->take(TensorRole::kLayerWeight, network, found, rec.outputs,
-                                         rec.inputs, blob::DataType::kFloat32, true,
-                                         "layer weight", &w));
+                                         rec.inputs, blob::DataType::kFloat32, true, "layer weight",
+                                         &w));
     FLIPNET_RETURN_IF_ERROR(claims->take(TensorRole::kLayerBias, network, found, rec.outputs, 1,
                                          blob::DataType::kFloat32, true, "layer bias", &b));
     DenseLayer& layer = layers[found];
@@ -165,23 +172,23 @@ Status take_tensors(const BlobView& view, TensorClaims* claims, Model* m) {
   FLIPNET_RETURN_IF_ERROR(take_layers(view, claims, blob::Network::kPolicy, m->policy_layer_count,
                                       m->obs_dim, m->action_dim, m->policy_layers));
   if (m->lipschitz_k == blob::LipschitzK::kLocal) {
-    FLIPNET_RETURN_IF_ERROR(take_layers(view, claims, blob::Network::kLipschitzK,
-                                        m->k_layer_count, m->obs_dim, 1, m->k_layers));
+    FLIPNET_RETURN_IF_ERROR(take_layers(view, claims, blob::Network::kLipschitzK, m->k_layer_count,
+                                        m->obs_dim, 1, m->k_layers));
   } else if (m->k_layer_count != 0) {
     return Status::Error(ErrorCode::kShapeMismatch, "K layers without a local K network");
   }
   if (m->lipschitz_k == blob::LipschitzK::kGlobal) {
     const float* k = nullptr;
-    FLIPNET_RETURN_IF_ERROR(claims->take_vector(TensorRole::kLipschitzConstant, 1, true,
-                                                "Lipschitz constant", &k));
+    FLIPNET_RETURN_IF_ERROR(
+        claims->take_vector(TensorRole::kLipschitzConstant, 1, true, "Lipschitz constant", &k));
     if (!finite_positive(*k))
       return Status::Error(ErrorCode::kBadArgument, "Lipschitz constant must be positive");
     m->lipschitz_constant = *k;
   }
-  FLIPNET_RETURN_IF_ERROR(
-      claims->take_vector(TensorRole::kInputScale, m->obs_dim, false, "input scale", &m->input_scale));
-  FLIPNET_RETURN_IF_ERROR(
-      claims->take_vector(TensorRole::kInputShift, m->obs_dim, false, "input shift", &m->input_shift));
+  FLIPNET_RETURN_IF_ERROR(claims->take_vector(TensorRole::kInputScale, m->obs_dim, false,
+                                              "input scale", &m->input_scale));
+  FLIPNET_RETURN_IF_ERROR(claims->take_vector(TensorRole::kInputShift, m->obs_dim, false,
+                                              "input shift", &m->input_shift));
   const bool norm = m->input_norm != blob::InputNorm::kNone;
   FLIPNET_RETURN_IF_ERROR(
       claims->take_vector(TensorRole::kNormScale, m->obs_dim, norm, "norm scale", &m->norm_scale));
@@ -193,8 +200,8 @@ Status take_tensors(const BlobView& view, TensorClaims* claims, Model* m) {
   TensorView v;
   if (m->filter == blob::FilterKind::kSpectral2d) {
     FLIPNET_RETURN_IF_ERROR(claims->take(TensorRole::kSpectralKernel, blob::Network::kPolicy, 0,
-                                         m->obs_len, m->obs_dim / 2 + 1,
-                                         blob::DataType::kComplex64, true, "spectral kernel", &v));
+                                         m->obs_len, m->obs_dim / 2 + 1, blob::DataType::kComplex64,
+                                         true, "spectral kernel", &v));
     m->spectral_kernel = v.data;
   } else if (m->filter == blob::FilterKind::kTemporalFir) {
     FLIPNET_RETURN_IF_ERROR(claims->take(TensorRole::kTemporalTaps, blob::Network::kPolicy, 0,
@@ -211,6 +218,8 @@ Status take_tensors(const BlobView& view, TensorClaims* claims, Model* m) {
     for (uint32_t i = 0; i < m->action_dim; ++i) {
       if (!(m->action_low[i] <= m->action_high[i]))
         return Status::Error(ErrorCode::kBadArgument, "action low above action high", i);
+      if (!std::isfinite(m->action_high[i] - m->action_low[i]))
+        return Status::Error(ErrorCode::kBadArgument, "action range overflows float", i);
     }
   }
   FLIPNET_RETURN_IF_ERROR(take_self_test(view, claims, m));

@@ -44,7 +44,7 @@ struct Model {
   DenseLayer k_layers[blob::kMaxLayers];  // kLocal
   uint32_t k_layer_count = 0;
 
-  TensorView self_test_input;   // record null if the blob has none
+  TensorView self_test_input;  // record null if the blob has none
   TensorView self_test_output;
 
   uint32_t widest_layer() const;  // max outputs over all layers, and obs_dim

@@ -1,6 +1,7 @@
 #include "runtime/policy.h"
 
 #include <cmath>
+#include <limits>
 
 #include "runtime/input_stage.h"
 #include "runtime/mlp.h"
@@ -17,7 +18,8 @@ bool all_finite(const float* values, uint32_t count) {
 
 void apply_output_map(const Model& m, float* y) {
   switch (m.output_map) {
-    case blob::OutputMap::kNone: return;
+    case blob::OutputMap::kNone:
+      return;
     case blob::OutputMap::kTanh:
       for (uint32_t i = 0; i < m.action_dim; ++i) y[i] = std::tanh(y[i]);
       return;
@@ -41,9 +43,14 @@ Status Policy::carve(const Model& model, Arena& arena) {
   pong_ = arena.allocate<float>(widest);
   result_ = arena.allocate<float>(model.action_dim);
   switch (model.filter) {
-    case blob::FilterKind::kSpectral2d: FLIPNET_RETURN_IF_ERROR(spectral_.init(model, arena)); break;
-    case blob::FilterKind::kTemporalFir: FLIPNET_RETURN_IF_ERROR(temporal_.init(model, arena)); break;
-    case blob::FilterKind::kNone: break;
+    case blob::FilterKind::kSpectral2d:
+      FLIPNET_RETURN_IF_ERROR(spectral_.init(model, arena));
+      break;
+    case blob::FilterKind::kTemporalFir:
+      FLIPNET_RETURN_IF_ERROR(temporal_.init(model, arena));
+      break;
+    case blob::FilterKind::kNone:
+      break;
   }
   if (model.architecture == blob::Architecture::kLipsNet) {
     FLIPNET_RETURN_IF_ERROR(lipschitz_.init(model, arena));
@@ -54,7 +61,7 @@ Status Policy::carve(const Model& model, Arena& arena) {
 size_t Policy::arena_bytes(const Model& model) {
   Arena measure = Arena::measuring();
   Policy scratch;
-  if (!scratch.carve(model, measure).ok()) return 0;
+  if (!scratch.carve(model, measure).ok() || measure.overflowed()) return 0;
   return measure.used();
 }
 
@@ -67,6 +74,7 @@ Status Policy::init(const Model& model, MutableByteSpan arena) {
   if (arena.size < needed) return Status::Error(ErrorCode::kArenaTooSmall, "policy arena");
   Arena memory(arena);
   FLIPNET_RETURN_IF_ERROR(carve(model, memory));
+  if (memory.overflowed()) return Status::Error(ErrorCode::kArenaTooSmall, "policy arena");
   model_ = &model;
   reset();
   return Status::Ok();
@@ -79,10 +87,16 @@ void Policy::reset() {
   steps_ = 0;
 }
 
-Status Policy::step(const float* observation, float* action) {
+Status Policy::step(Span<const float> observation, Span<float> action) {
   if (model_ == nullptr) return Status::Error(ErrorCode::kNotInitialized, "Policy::step");
-  if (observation == nullptr || action == nullptr)
-    return Status::Error(ErrorCode::kBadArgument, "Policy::step null buffer");
+  if (observation.data == nullptr || observation.size != model_->obs_dim)
+    return Status::Error(ErrorCode::kBadArgument, "observation length is not obs_dim");
+  if (action.data == nullptr || action.size != model_->action_dim)
+    return Status::Error(ErrorCode::kBadArgument, "action length is not action_dim");
+  return step_unchecked(observation.data, action.data);
+}
+
+Status Policy::step_unchecked(const float* observation, float* action) {
   const Model& m = *model_;
   for (uint32_t i = 0; i < m.obs_dim; ++i) {
     if (!std::isfinite(observation[i]))
@@ -104,7 +118,8 @@ Status Policy::step(const float* observation, float* action) {
       temporal_.filtered_row(row_);
       features = row_;
       break;
-    case blob::FilterKind::kNone: break;
+    case blob::FilterKind::kNone:
+      break;
   }
   ++steps_;
 
@@ -129,7 +144,7 @@ Status Policy::run_self_test(float* worst_error_out) {
   reset();
   Status status = Status::Ok();
   for (uint32_t r = 0; r < m.self_test_input.rows && status.ok(); ++r) {
-    status = step(m.self_test_input.data + size_t{r} * m.obs_dim, result_);
+    status = step_unchecked(m.self_test_input.data + size_t{r} * m.obs_dim, result_);
   }
   float worst = 0.0f;
   if (status.ok()) {
@@ -142,6 +157,8 @@ Status Policy::run_self_test(float* worst_error_out) {
     if (!(worst <= m.self_test_tolerance))
       status = Status::Error(ErrorCode::kSelfTestFailed, "self-test action", 0);
   }
+  if (status.code != ErrorCode::kOk && status.code != ErrorCode::kSelfTestFailed)
+    worst = std::numeric_limits<float>::quiet_NaN();
   reset();
   if (worst_error_out != nullptr) *worst_error_out = worst;
   return status;

@@ -46,9 +46,8 @@ void SpectralWindow::filtered_row(float* out) {
   const auto* kernel = reinterpret_cast<const ComplexFloat*>(model_->spectral_kernel);
   for (uint32_t v = 0; v < bins_; ++v) sum_[v] = ComplexFloat{0.0f, 0.0f};
   for (uint32_t age = 0; age < ring_.length; ++age) {
-    const ComplexFloat* s = ring_.is_padding(age)
-                                ? pad_spectrum_
-                                : spectra_ + size_t{ring_.slot_of_age(age)} * bins_;
+    const ComplexFloat* s =
+        ring_.is_padding(age) ? pad_spectrum_ : spectra_ + size_t{ring_.slot_of_age(age)} * bins_;
     const ComplexFloat* g = kernel + size_t{ring_.position_of_age(age)} * bins_;
     for (uint32_t v = 0; v < bins_; ++v) {
       sum_[v].re += s[v].re * g[v].re - s[v].im * g[v].im;

@@ -30,7 +30,7 @@ class SpectralWindow {
   ComplexFloat* pad_spectrum_ = nullptr;   // the spectrum padding rows have now
   ComplexFloat* zero_spectrum_ = nullptr;  // spectrum of norm(0): padding before any row
   ComplexFloat* sum_ = nullptr;            // bins
-  RealFft fft_;  // one plan serves both directions
+  RealFft fft_;                            // one plan serves both directions
 };
 
 }  // namespace flipnet

@@ -6,38 +6,70 @@ namespace flipnet {
 
 const char* error_message(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kOk: return "ok";
-    case ErrorCode::kBlobTooSmall: return "blob is truncated: shorter than its header or size field";
-    case ErrorCode::kBlobMisaligned: return "blob is not aligned to 16 bytes in memory";
-    case ErrorCode::kBadMagic: return "not a FlipNet blob (bad magic)";
-    case ErrorCode::kUnsupportedVersion: return "unsupported blob format version";
-    case ErrorCode::kWrongByteOrder: return "blob byte order does not match this machine";
-    case ErrorCode::kSizeMismatch: return "size field does not match the data";
-    case ErrorCode::kCrcMismatch: return "CRC mismatch: the blob is corrupted";
-    case ErrorCode::kSectionOutOfBounds: return "section lies outside the blob";
-    case ErrorCode::kSectionMisaligned: return "section is not 16-byte aligned";
-    case ErrorCode::kSectionOverlap: return "sections overlap";
-    case ErrorCode::kSectionMissing: return "required section is missing";
-    case ErrorCode::kSectionDuplicate: return "section appears twice";
-    case ErrorCode::kUnknownSection: return "unknown required section (blob from a newer exporter?)";
-    case ErrorCode::kUnknownEnumValue: return "unknown enumeration value";
-    case ErrorCode::kBadDimension: return "dimension is zero or too large";
-    case ErrorCode::kShapeMismatch: return "tensor or layer shapes are inconsistent";
-    case ErrorCode::kTensorOutOfBounds: return "tensor data lies outside the weights section";
-    case ErrorCode::kTensorMisaligned: return "tensor data is not 16-byte aligned";
-    case ErrorCode::kTensorMissing: return "required tensor is missing";
-    case ErrorCode::kTensorDuplicate: return "tensor appears twice";
-    case ErrorCode::kNonFiniteWeight: return "weight is NaN or infinite";
-    case ErrorCode::kTooManyLayers: return "too many layers";
-    case ErrorCode::kArenaTooSmall: return "arena is smaller than the model needs";
-    case ErrorCode::kArenaMisaligned: return "arena is not 16-byte aligned";
-    case ErrorCode::kNotInitialized: return "policy is not initialized";
-    case ErrorCode::kBadArgument: return "bad argument";
-    case ErrorCode::kNonFiniteInput: return "observation is NaN or infinite";
-    case ErrorCode::kNonFiniteOutput: return "action is NaN or infinite";
-    case ErrorCode::kSelfTestMissing: return "blob carries no self-test vector";
-    case ErrorCode::kSelfTestFailed: return "self-test failed: result differs from the exporter's";
-    case ErrorCode::kFftUnsupported: return "FFT length not supported";
+    case ErrorCode::kOk:
+      return "ok";
+    case ErrorCode::kBlobTooSmall:
+      return "blob is truncated: shorter than its header or size field";
+    case ErrorCode::kBlobMisaligned:
+      return "blob is not aligned to 16 bytes in memory";
+    case ErrorCode::kBadMagic:
+      return "not a FlipNet blob (bad magic)";
+    case ErrorCode::kUnsupportedVersion:
+      return "unsupported blob format version";
+    case ErrorCode::kWrongByteOrder:
+      return "blob byte order does not match this machine";
+    case ErrorCode::kSizeMismatch:
+      return "size field does not match the data";
+    case ErrorCode::kCrcMismatch:
+      return "CRC mismatch: the blob is corrupted";
+    case ErrorCode::kSectionOutOfBounds:
+      return "section lies outside the blob";
+    case ErrorCode::kSectionMisaligned:
+      return "section is not 16-byte aligned";
+    case ErrorCode::kSectionOverlap:
+      return "sections overlap";
+    case ErrorCode::kSectionMissing:
+      return "required section is missing";
+    case ErrorCode::kSectionDuplicate:
+      return "section appears twice";
+    case ErrorCode::kUnknownSection:
+      return "unknown required section (blob from a newer exporter?)";
+    case ErrorCode::kUnknownEnumValue:
+      return "unknown enumeration value";
+    case ErrorCode::kBadDimension:
+      return "dimension is zero or too large";
+    case ErrorCode::kShapeMismatch:
+      return "tensor or layer shapes are inconsistent";
+    case ErrorCode::kTensorOutOfBounds:
+      return "tensor data lies outside the weights section";
+    case ErrorCode::kTensorMisaligned:
+      return "tensor data is not 16-byte aligned";
+    case ErrorCode::kTensorMissing:
+      return "required tensor is missing";
+    case ErrorCode::kTensorDuplicate:
+      return "tensor appears twice";
+    case ErrorCode::kNonFiniteWeight:
+      return "weight is NaN or infinite";
+    case ErrorCode::kTooManyLayers:
+      return "too many layers";
+    case ErrorCode::kArenaTooSmall:
+      return "arena is smaller than the model needs";
+    case ErrorCode::kArenaMisaligned:
+      return "arena is not 16-byte aligned";
+    case ErrorCode::kNotInitialized:
+      return "policy is not initialized";
+    case ErrorCode::kBadArgument:
+      return "bad argument";
+    case ErrorCode::kNonFiniteInput:
+      return "observation is NaN or infinite";
+    case ErrorCode::kNonFiniteOutput:
+      return "action is NaN or infinite";
+    case ErrorCode::kSelfTestMissing:
+      return "blob carries no self-test vector";
+    case ErrorCode::kSelfTestFailed:
+      return "self-test failed: result differs from the exporter's";
+    case ErrorCode::kFftUnsupported:
+      return "FFT length not supported";
   }
   return "unknown error code";
 }

@@ -67,10 +67,10 @@ struct Status {
 const char* format_status(const Status& status, char* buffer, size_t buffer_size);
 
 // Propagates a non-ok Status to the caller, the runtime's replacement for exceptions.
-#define FLIPNET_RETURN_IF_ERROR(expression)          \
-  do {                                               \
-    const ::flipnet::Status status_ = (expression);  \
-    if (!status_.ok()) return status_;               \
+#define FLIPNET_RETURN_IF_ERROR(expression)         \
+  do {                                              \
+    const ::flipnet::Status status_ = (expression); \
+    if (!status_.ok()) return status_;              \
   } while (false)
 
 }  // namespace flipnet

@@ -1,8 +1,24 @@
 #!/usr/bin/env bash
-# The test command: installs what is missing, builds, and runs every test with CTest.
+# The test command: installs what is missing, builds, and runs every test with CTest; then builds
+# again with AddressSanitizer and UndefinedBehaviorSanitizer and runs every test once more.
+# Usage: scripts/test.sh [--no-sanitize]   (the sanitizer pass is what CI runs too)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+sanitize=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-sanitize) sanitize=0 ;;
+    *) echo "test.sh: unknown option '$arg' (known: --no-sanitize)" >&2; exit 2 ;;
+  esac
+done
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh" -DFLIPNET_WERROR=ON
 build=${FLIPNET_BUILD_DIR:-$root/build}
+FLIPNET_BUILD_DIR=$build "$root/scripts/build.sh" -DFLIPNET_WERROR=ON -DFLIPNET_BUILD_TESTS=ON
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+if [ "$sanitize" = 1 ]; then
+  # GCC's -Wmaybe-uninitialized misfires inside libstdc++ under the sanitizers: no -Werror here.
+  FLIPNET_BUILD_DIR=$build-sanitize "$root/scripts/build.sh" -DFLIPNET_SANITIZE=ON \
+    -DFLIPNET_BUILD_TESTS=ON
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir "$build-sanitize" --output-on-failure -j "$(nproc)" -E '^style\.'
+fi

@@ -13,10 +13,12 @@ namespace flipnet::linux_port {
 
 namespace {
 constexpr size_t kAlignment = 16;
-constexpr size_t kMaxFileBytes = size_t{1} << 31;  // blobs index with u32 offsets
+constexpr size_t kMaxFileBytes = 0xFFFFFFFFu;  // blobs index with u32 offsets
 }  // namespace
 
-FileBytes::~FileBytes() { std::free(data_); }
+FileBytes::~FileBytes() {
+  std::free(data_);
+}
 
 bool FileBytes::read(const char* path, char* error, size_t error_size) {
   std::free(data_);
@@ -40,7 +42,8 @@ bool FileBytes::read(const char* path, char* error, size_t error_size) {
     return false;
   }
   const size_t rounded = (size + kAlignment - 1) / kAlignment * kAlignment;
-  data_ = static_cast<uint8_t*>(std::aligned_alloc(kAlignment, rounded == 0 ? kAlignment : rounded));
+  data_ =
+      static_cast<uint8_t*>(std::aligned_alloc(kAlignment, rounded == 0 ? kAlignment : rounded));
   if (data_ == nullptr) {
     std::snprintf(error, error_size, "%s: out of memory", path);
     ::close(fd);

@@ -6,9 +6,17 @@
 
 namespace flipnet::linux_port {
 
-LoadedPolicy::~LoadedPolicy() { std::free(arena_); }
+LoadedPolicy::~LoadedPolicy() {
+  std::free(arena_);
+}
 
 bool LoadedPolicy::load(const char* path, bool self_test, char* error, size_t error_size) {
+  // A second load would free weights and arena the initialised policy still points into.
+  if (attempted_) {
+    std::snprintf(error, error_size, "%s: a LoadedPolicy loads one blob; use a new one", path);
+    return false;
+  }
+  attempted_ = true;
   if (!file_.read(path, error, error_size)) return false;
   char reason[160];
   Status status = BlobView::open(file_.bytes(), &view_);
@@ -22,7 +30,6 @@ bool LoadedPolicy::load(const char* path, bool self_test, char* error, size_t er
     std::snprintf(error, error_size, "%s: model cannot run on this runtime", path);
     return false;
   }
-  std::free(arena_);
   arena_ = static_cast<uint8_t*>(std::aligned_alloc(16, (arena_size_ + 15) / 16 * 16));
   if (arena_ == nullptr) {
     std::snprintf(error, error_size, "%s: out of memory for a %zu-byte arena", path, arena_size_);

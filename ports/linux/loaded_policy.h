@@ -21,7 +21,7 @@ class LoadedPolicy {
   ~LoadedPolicy();
 
   // Reads, validates, prepares and inits; runs the blob's self-test when `self_test` is true
-  // (a blob without one passes). On failure writes "PATH: reason" to `error`.
+  // (a blob without one passes). On failure writes "PATH: reason" to `error`. Call it once.
   bool load(const char* path, bool self_test, char* error, size_t error_size);
 
   Policy& policy() { return policy_; }
@@ -36,6 +36,7 @@ class LoadedPolicy {
   Policy policy_;
   uint8_t* arena_ = nullptr;
   size_t arena_size_ = 0;
+  bool attempted_ = false;
 };
 
 }  // namespace flipnet::linux_port

@@ -44,7 +44,7 @@ void check_runtime_against_reference(const CheckpointSource& source, const Expor
       obs[i] = static_cast<float>(rng.uniform(-1.5, 1.5));
       o[i] = obs[i];
     }
-    REQUIRE(policy.step(obs.data(), action.data()).ok());
+    REQUIRE(policy.step({obs.data(), obs.size()}, {action.data(), action.size()}).ok());
     const std::vector<double> expected = reference.step(o);
     for (uint32_t i = 0; i < r.spec.action_dim; ++i) {
       INFO("step " << t << " action " << i);

@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   if (!read_rows(argv[1], &actual) || !read_rows(argv[2], &expected)) return 1;
   const double tolerance = std::strtod(argv[3], nullptr);
   if (actual.size() != expected.size() || actual.empty()) {
-    std::fprintf(stderr, "compare_actions: %zu rows, expected %zu\n", actual.size(), expected.size());
+    std::fprintf(stderr, "compare_actions: %zu rows, expected %zu\n", actual.size(),
+                 expected.size());
     return 1;
   }
   double scale = 1e-3, worst = 0.0;

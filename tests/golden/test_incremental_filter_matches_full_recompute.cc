@@ -52,10 +52,11 @@ void check_stream(const StreamCase& sc) {
       obs[i] = normal(rng);
       obs64[i] = obs[i];
     }
-    REQUIRE(c->policy.step(obs.data(), action.data()).ok());
+    REQUIRE(c->policy.step({obs.data(), obs.size()}, {action.data(), action.size()}).ok());
     const auto expected = reference.step(obs64);
     for (uint32_t i = 0; i < a; ++i) {
-      worst = std::fmax(worst, std::fabs(action[i] - expected[i]) / std::fmax(1.0, std::fabs(expected[i])));
+      worst = std::fmax(
+          worst, std::fabs(action[i] - expected[i]) / std::fmax(1.0, std::fabs(expected[i])));
     }
   }
   INFO("worst relative error " << worst);
@@ -69,12 +70,15 @@ TEST_CASE("incremental 2-D filter equals the full rfft2/irfft2 over long streams
       {"flip2d_L10_D10_relu",
        flip(FftFlag::k2d, Activation::kRelu, WindowOrder::kOldestFirst, WindowPad::kZeros), 4000},
       {"flip2d_L9_D7_leakyrelu_bn",
-       flip(FftFlag::k2d, Activation::kLeakyRelu, WindowOrder::kNewestFirst, WindowPad::kFirst), 4000},
+       flip(FftFlag::k2d, Activation::kLeakyRelu, WindowOrder::kNewestFirst, WindowPad::kFirst),
+       4000},
       {"flip2d_L16_D17_elu_ln_long",
        flip(FftFlag::k2d, Activation::kElu, WindowOrder::kOldestFirst, WindowPad::kFirst,
-            Activation::kIdentity), 2000},
+            Activation::kIdentity),
+       2000},
       {"flip2d_L5_D2_sigmoid_ln",
-       flip(FftFlag::k2d, Activation::kSigmoid, WindowOrder::kNewestFirst, WindowPad::kZeros), 4000},
+       flip(FftFlag::k2d, Activation::kSigmoid, WindowOrder::kNewestFirst, WindowPad::kZeros),
+       4000},
       {"flip2d_L8_D348_gelu_ln_big",
        flip(FftFlag::k2d, Activation::kGelu, WindowOrder::kNewestFirst, WindowPad::kZeros), 60},
   };
@@ -85,10 +89,12 @@ TEST_CASE("folded 1-D filter equals the full rfft/irfft over long streams", "[st
   const StreamCase cases[] = {
       {"flip1d_L8_D5_relu_long",
        flip(FftFlag::k1d, Activation::kRelu, WindowOrder::kOldestFirst, WindowPad::kZeros,
-            Activation::kTanh, 8), 4000},
+            Activation::kTanh, 8),
+       4000},
       {"flip1d_L7_D6_tanh",
        flip(FftFlag::k1d, Activation::kTanh, WindowOrder::kNewestFirst, WindowPad::kFirst,
-            Activation::kTanh, 7), 4000},
+            Activation::kTanh, 7),
+       4000},
   };
   for (const auto& c : cases) check_stream(c);
 }

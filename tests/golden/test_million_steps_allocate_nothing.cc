@@ -35,7 +35,7 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
   for (uint64_t t = 0; t < steps; ++t) {
     if (t % 100000 == 99999) c->policy.reset();
     const float* obs = rows.data() + (t % 257) * d;
-    failures += c->policy.step(obs, action.data()).ok() ? 0 : 1;
+    failures += c->policy.step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
     checksum += action[0];
   }
   const size_t allocations = counter.stop();
@@ -60,7 +60,8 @@ TEST_CASE("the counter sees an allocation when one happens", "[allocation]") {
   CHECK(counter.stop() >= 1);
 }
 
-TEST_CASE("a million FlipNet steps allocate nothing, for every kind of FFT length", "[allocation]") {
+TEST_CASE("a million FlipNet steps allocate nothing, for every kind of FFT length",
+          "[allocation]") {
   check_allocation_free("flip2d_L7_D4_linear",
                         flip(Activation::kIdentity, WindowOrder::kNewestFirst, WindowPad::kZeros,
                              Activation::kIdentity),
@@ -68,14 +69,14 @@ TEST_CASE("a million FlipNet steps allocate nothing, for every kind of FFT lengt
   check_allocation_free("flip2d_L9_D7_leakyrelu_bn",
                         flip(Activation::kLeakyRelu, WindowOrder::kNewestFirst, WindowPad::kFirst),
                         1000000);
-  check_allocation_free("flip2d_L16_D17_elu_ln_long",
-                        flip(Activation::kElu, WindowOrder::kOldestFirst, WindowPad::kFirst,
-                             Activation::kIdentity),
-                        1000000);
-  check_allocation_free("flip2d_L6_D9_selu_bn",
-                        flip(Activation::kSelu, WindowOrder::kOldestFirst, WindowPad::kZeros,
-                             Activation::kSigmoid),
-                        1000000);
+  check_allocation_free(
+      "flip2d_L16_D17_elu_ln_long",
+      flip(Activation::kElu, WindowOrder::kOldestFirst, WindowPad::kFirst, Activation::kIdentity),
+      1000000);
+  check_allocation_free(
+      "flip2d_L6_D9_selu_bn",
+      flip(Activation::kSelu, WindowOrder::kOldestFirst, WindowPad::kZeros, Activation::kSigmoid),
+      1000000);
   // obs_dim 348 runs the Bluestein path; fewer steps keep the test short, same code path.
   check_allocation_free("flip2d_L8_D348_gelu_ln_big",
                         flip(Activation::kGelu, WindowOrder::kNewestFirst, WindowPad::kZeros),

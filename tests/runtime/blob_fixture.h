@@ -20,7 +20,8 @@ class BlobFixture {
   BlobFixture() {
     std::ifstream in(std::string(FLIPNET_SOURCE_DIR) + "/models/double-integrator/flipnet.flip",
                      std::ios::binary);
-    const std::vector<char> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<char> file((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
     storage_.resize(file.size() + 64);
     size_ = file.size();
     std::memcpy(data(), file.data(), size_);

@@ -13,18 +13,27 @@ namespace {
 
 double reference(Activation a, double x) {
   switch (a) {
-    case Activation::kIdentity: return x;
-    case Activation::kRelu: return x > 0 ? x : 0;
-    case Activation::kLeakyRelu: return x > 0 ? x : 0.01 * x;
-    case Activation::kElu: return x > 0 ? x : std::exp(x) - 1;
+    case Activation::kIdentity:
+      return x;
+    case Activation::kRelu:
+      return x > 0 ? x : 0;
+    case Activation::kLeakyRelu:
+      return x > 0 ? x : 0.01 * x;
+    case Activation::kElu:
+      return x > 0 ? x : std::exp(x) - 1;
     case Activation::kSelu:
       return 1.0507009873554804934193349852946 *
              (x > 0 ? x : 1.6732632423543772848170429916717 * (std::exp(x) - 1));
-    case Activation::kGelu: return 0.5 * x * (1 + std::erf(x / std::sqrt(2.0)));
-    case Activation::kSilu: return x / (1 + std::exp(-x));
-    case Activation::kTanh: return std::tanh(x);
-    case Activation::kSigmoid: return 1 / (1 + std::exp(-x));
-    case Activation::kSoftplus: return x > 20 ? x : std::log1p(std::exp(x));
+    case Activation::kGelu:
+      return 0.5 * x * (1 + std::erf(x / std::sqrt(2.0)));
+    case Activation::kSilu:
+      return x / (1 + std::exp(-x));
+    case Activation::kTanh:
+      return std::tanh(x);
+    case Activation::kSigmoid:
+      return 1 / (1 + std::exp(-x));
+    case Activation::kSoftplus:
+      return x > 20 ? x : std::log1p(std::exp(x));
   }
   return 0;
 }

@@ -90,7 +90,8 @@ TEST_CASE("each header and section check names its own error", "[blob]") {
     CHECK(open_code(f) == ErrorCode::kSectionOutOfBounds);
   }
   SECTION("section misaligned") {
-    f.set_u32(f.section_record(SectionKind::kWeights) + 4, f.section_offset(SectionKind::kWeights) + 4);
+    f.set_u32(f.section_record(SectionKind::kWeights) + 4,
+              f.section_offset(SectionKind::kWeights) + 4);
     f.reseal();
     CHECK(open_code(f) == ErrorCode::kSectionMisaligned);
   }
@@ -172,9 +173,37 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
     flipnet::Policy policy;
     if (!policy.init(model, {aligned, bytes}).ok()) continue;
     float obs[2] = {0.5f, -0.25f}, action[1] = {0};
-    for (int s = 0; s < 10; ++s) (void)policy.step(obs, action);
+    for (int s = 0; s < 10; ++s) (void)policy.step({obs, 2}, {action, 1});
     ++accepted;
   }
   // Mutations that hit only weights or metadata are legitimately accepted; most are not.
   CHECK(accepted < 4000);
+}
+
+TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
+  BlobFixture f;
+  BlobView view;
+  REQUIRE(BlobView::open(f.span(), &view).ok());
+  flipnet::Model model;
+  REQUIRE(flipnet::prepare_model(view, &model).ok());
+  std::vector<uint8_t> arena(flipnet::Policy::arena_bytes(model) + 16);
+  auto* aligned = arena.data() + ((16 - reinterpret_cast<uintptr_t>(arena.data()) % 16) % 16);
+  flipnet::Policy policy;
+  float obs[3] = {0.1f, 0.2f, 0.3f}, action[2] = {7.0f, 7.0f};
+  CHECK(policy.step({obs, 2}, {action, 1}).code == ErrorCode::kNotInitialized);
+  REQUIRE(policy.init(model, {aligned, flipnet::Policy::arena_bytes(model)}).ok());
+  CHECK(policy.step({obs, 3}, {action, 1}).code == ErrorCode::kBadArgument);
+  CHECK(policy.step({obs, 2}, {action, 2}).code == ErrorCode::kBadArgument);
+  CHECK(policy.step({nullptr, 2}, {action, 1}).code == ErrorCode::kBadArgument);
+  CHECK(action[0] == 7.0f);
+  obs[1] = std::numeric_limits<float>::quiet_NaN();
+  CHECK(policy.step({obs, 2}, {action, 1}).code == ErrorCode::kNonFiniteInput);
+  CHECK(policy.steps_since_reset() == 0);
+  obs[1] = 0.2f;
+  CHECK(policy.step({obs, 2}, {action, 1}).ok());
+  CHECK(action[0] != 7.0f);
+  CHECK(policy.init(model, {aligned + 1, flipnet::Policy::arena_bytes(model)}).code ==
+        ErrorCode::kArenaMisaligned);
+  CHECK(policy.init(model, {aligned, flipnet::Policy::arena_bytes(model) - 1}).code ==
+        ErrorCode::kArenaTooSmall);
 }

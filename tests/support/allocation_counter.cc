@@ -38,10 +38,13 @@ size_t stop_counting_allocations() {
 #ifdef FLIPNET_UNDER_ASAN
 // Declared here rather than from <sanitizer/allocator_interface.h>, which GCC 12 does not ship;
 // both GCC's and clang's ASan runtimes export it.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
-void on_malloc(const volatile void*, size_t) { note_allocation(); }
+void on_malloc(const volatile void*, size_t) {
+  note_allocation();
+}
 void on_free(const volatile void*) {}
 const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
 }  // namespace
@@ -78,7 +81,9 @@ int posix_memalign(void** out, size_t alignment, size_t size) {
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : 12;  // ENOMEM
 }
-void free(void* pointer) { __libc_free(pointer); }
+void free(void* pointer) {
+  __libc_free(pointer);
+}
 }
 
 // operator new goes through malloc in libstdc++, but count it directly too in case it does not.
@@ -87,9 +92,19 @@ void* operator new(size_t size) {
   if (!p) throw std::bad_alloc();
   return p;
 }
-void* operator new[](size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { free(p); }
-void operator delete[](void* p) noexcept { free(p); }
-void operator delete(void* p, size_t) noexcept { free(p); }
-void operator delete[](void* p, size_t) noexcept { free(p); }
+void* operator new[](size_t size) {
+  return operator new(size);
+}
+void operator delete(void* p) noexcept {
+  free(p);
+}
+void operator delete[](void* p) noexcept {
+  free(p);
+}
+void operator delete(void* p, size_t) noexcept {
+  free(p);
+}
+void operator delete[](void* p, size_t) noexcept {
+  free(p);
+}
 #endif

@@ -32,7 +32,8 @@ TEST_CASE("observation CSV names the line and field of every bad row", "[replay]
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(read_all("1,2\n1,2,3\n", 2), Contains("obs.csv:2") && Contains("expected 2"));
   CHECK_THROWS_WITH(read_all("1,2\n1\n", 2), Contains("obs.csv:2") && Contains("found 1"));
-  CHECK_THROWS_WITH(read_all("1,abc\n", 2), Contains("obs.csv:1: field 2") && Contains("not a number"));
+  CHECK_THROWS_WITH(read_all("1,abc\n", 2),
+                    Contains("obs.csv:1: field 2") && Contains("not a number"));
   CHECK_THROWS_WITH(read_all("nan,1\n", 2), Contains("field 1") && Contains("NaN or infinite"));
   CHECK_THROWS_WITH(read_all("1,inf\n", 2), Contains("NaN or infinite"));
   CHECK_THROWS_WITH(read_all("1,,2\n", 3), Contains("field 2: empty value"));

@@ -9,7 +9,7 @@ namespace flipnet::tools {
 namespace {
 
 uint64_t align_up(uint64_t value) {
-  return (value + blob::kAlignment - 1) / blob::kAlignment * blob::kAlignment;
+  return blob::align_to_blob(value);
 }
 
 template <typename T>
@@ -110,7 +110,7 @@ std::vector<uint8_t> serialize_blob(const BlobPlan& plan) {
   }
   if (!plan.metadata.empty())
     std::memcpy(out.data() + sections[4].offset, plan.metadata.data(), plan.metadata.size());
-  const uint32_t crc = crc32_update(0, out.data(), out.size());  // crc field is zero here
+  const uint32_t crc = blob_checksum(out.data(), out.size());
   put(&out, blob::kCrcFieldOffset, crc);
   return out;
 }

@@ -70,7 +70,8 @@ int run(const Options& options) {
   try {
     while (rows.next(observation)) {
       const int64_t start = flipnet::linux_port::monotonic_ns();
-      const flipnet::Status status = loaded.policy().step(observation.data(), action.data());
+      const flipnet::Status status = loaded.policy().step({observation.data(), observation.size()},
+                                                          {action.data(), action.size()});
       const int64_t stop = flipnet::linux_port::monotonic_ns();
       if (!status.ok()) {
         char reason[160];
@@ -111,14 +112,16 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Replay an observation CSV through a FlipNet blob and write one action row per step"};
+  CLI::App app{
+      "Replay an observation CSV through a FlipNet blob and write one action row per step"};
   Options options;
   app.add_option("model", options.model, "Model blob (.flip)")->required();
   app.add_option("--input,-i", options.input, "Observation CSV, one row per step ('-' = stdin)")
       ->required();
   app.add_option("--output,-o", options.output, "Action CSV to write ('-' = stdout)");
   app.add_flag("--force", options.force, "Overwrite an existing output file");
-  app.add_flag("--skip-self-test", options.skip_self_test, "Do not run the blob's self-test at load");
+  app.add_flag("--skip-self-test", options.skip_self_test,
+               "Do not run the blob's self-test at load");
   app.add_flag("--quiet,-q", options.quiet, "No timing summary on stderr");
   CLI11_PARSE(app, argc, argv);
   try {

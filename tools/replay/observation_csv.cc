@@ -9,7 +9,9 @@
 namespace flipnet::tools {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
 
 std::string trim(const std::string& s) {
   size_t b = 0, e = s.size();
@@ -32,16 +34,19 @@ bool ObservationCsv::next(std::vector<float>& values) {
     size_t start = 0;
     while (true) {
       const size_t comma = line.find(',', start);
-      const std::string field = trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      const std::string where = name_ + ":" + std::to_string(line_) + ": field " +
-                                std::to_string(values.size() + 1);
+      const std::string field =
+          trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      const std::string where =
+          name_ + ":" + std::to_string(line_) + ": field " + std::to_string(values.size() + 1);
       if (field.empty()) throw ToolError(where + ": empty value");
       errno = 0;
       char* end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
-      if (end != field.c_str() + field.size()) throw ToolError(where + ": not a number: '" + field + "'");
+      if (end != field.c_str() + field.size())
+        throw ToolError(where + ": not a number: '" + field + "'");
       if (!std::isfinite(v)) throw ToolError(where + ": value is NaN or infinite: '" + field + "'");
-      if (errno == ERANGE && std::fabs(v) > 1.0) throw ToolError(where + ": value out of range: '" + field + "'");
+      if (errno == ERANGE && std::fabs(v) > 1.0)
+        throw ToolError(where + ": value out of range: '" + field + "'");
       const float f = static_cast<float>(v);
       if (!std::isfinite(f)) throw ToolError(where + ": value overflows float32: '" + field + "'");
       values.push_back(f);
