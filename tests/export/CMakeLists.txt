@@ -93,6 +93,8 @@ export_cli_error("missing_checkpoint" EXPECT "no_such_file.pt" ARGS no_such_file
 export_cli_error("garbage_checkpoint" EXPECT "garbage.bin" ARGS garbage.bin -o x.flip)
 export_cli_error("existing_output_without_force" EXPECT "flipnet2d.flip already exists; pass --force"
   ARGS flipnet2d.safetensors -o flipnet2d.flip --activation gelu NEEDS cli_blob)
+export_cli_error("device_output_is_never_replaced" EXPECT "/dev/null is not a regular file"
+  ARGS flipnet2d.safetensors -o /dev/null --force --activation gelu NEEDS cli_checkpoints)
 export_cli_error("missing_o_flag" EXPECT "pass -o" ARGS flipnet2d.safetensors NEEDS cli_checkpoints)
 export_cli_error("unknown_arch" EXPECT "--arch: unknown value 'cnn'"
   ARGS mlp.safetensors -o x.flip --arch cnn NEEDS cli_checkpoints)

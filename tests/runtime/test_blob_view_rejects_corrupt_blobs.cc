@@ -24,15 +24,9 @@ ErrorCode open_code(BlobFixture& f) {
 
 TEST_CASE("the shipped blob opens, prepares, inits and passes its self-test", "[blob]") {
   BlobFixture f;
-  BlobView view;
-  REQUIRE(BlobView::open(f.span(), &view).ok());
-  flipnet::Model model;
-  REQUIRE(flipnet::prepare_model(view, &model).ok());
-  std::vector<uint8_t> arena(flipnet::Policy::arena_bytes(model) + 16);
-  auto* aligned = arena.data() + ((16 - reinterpret_cast<uintptr_t>(arena.data()) % 16) % 16);
-  flipnet::Policy policy;
-  REQUIRE(policy.init(model, {aligned, flipnet::Policy::arena_bytes(model)}).ok());
-  REQUIRE(policy.run_self_test().ok());
+  flipnet::testing::OpenedPolicy opened;
+  REQUIRE(opened.open(f.span()));
+  REQUIRE(opened.policy.run_self_test().ok());
 }
 
 TEST_CASE("every truncation of a blob is refused", "[blob]") {
@@ -162,18 +156,10 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
       f.data()[at] = static_cast<uint8_t>(rng());
     }
     f.reseal();
-    BlobView view;
-    if (!BlobView::open(f.span(), &view).ok()) continue;
-    flipnet::Model model;
-    if (!flipnet::prepare_model(view, &model).ok()) continue;
-    const size_t bytes = flipnet::Policy::arena_bytes(model);
-    if (bytes == 0 || bytes > (size_t{1} << 26)) continue;
-    std::vector<uint8_t> arena(bytes + 16);
-    auto* aligned = arena.data() + ((16 - reinterpret_cast<uintptr_t>(arena.data()) % 16) % 16);
-    flipnet::Policy policy;
-    if (!policy.init(model, {aligned, bytes}).ok()) continue;
+    flipnet::testing::OpenedPolicy opened;
+    if (!opened.open(f.span())) continue;
     float obs[2] = {0.5f, -0.25f}, action[1] = {0};
-    for (int s = 0; s < 10; ++s) (void)policy.step({obs, 2}, {action, 1});
+    for (int s = 0; s < 10; ++s) (void)opened.policy.step({obs, 2}, {action, 1});
     ++accepted;
   }
   // Mutations that hit only weights or metadata are legitimately accepted; most are not.
@@ -182,16 +168,12 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
 
 TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
   BlobFixture f;
-  BlobView view;
-  REQUIRE(BlobView::open(f.span(), &view).ok());
-  flipnet::Model model;
-  REQUIRE(flipnet::prepare_model(view, &model).ok());
-  std::vector<uint8_t> arena(flipnet::Policy::arena_bytes(model) + 16);
-  auto* aligned = arena.data() + ((16 - reinterpret_cast<uintptr_t>(arena.data()) % 16) % 16);
-  flipnet::Policy policy;
+  flipnet::testing::OpenedPolicy opened;
+  REQUIRE(opened.open(f.span()));
+  flipnet::Policy fresh;
   float obs[3] = {0.1f, 0.2f, 0.3f}, action[2] = {7.0f, 7.0f};
-  CHECK(policy.step({obs, 2}, {action, 1}).code == ErrorCode::kNotInitialized);
-  REQUIRE(policy.init(model, {aligned, flipnet::Policy::arena_bytes(model)}).ok());
+  CHECK(fresh.step({obs, 2}, {action, 1}).code == ErrorCode::kNotInitialized);
+  flipnet::Policy& policy = opened.policy;
   CHECK(policy.step({obs, 3}, {action, 1}).code == ErrorCode::kBadArgument);
   CHECK(policy.step({obs, 2}, {action, 2}).code == ErrorCode::kBadArgument);
   CHECK(policy.step({nullptr, 2}, {action, 1}).code == ErrorCode::kBadArgument);
@@ -202,8 +184,7 @@ TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
   obs[1] = 0.2f;
   CHECK(policy.step({obs, 2}, {action, 1}).ok());
   CHECK(action[0] != 7.0f);
-  CHECK(policy.init(model, {aligned + 1, flipnet::Policy::arena_bytes(model)}).code ==
-        ErrorCode::kArenaMisaligned);
-  CHECK(policy.init(model, {aligned, flipnet::Policy::arena_bytes(model) - 1}).code ==
-        ErrorCode::kArenaTooSmall);
+  const flipnet::MutableByteSpan arena = opened.arena;
+  CHECK(fresh.init(opened.model, {arena.data + 1, arena.size}).code == ErrorCode::kArenaMisaligned);
+  CHECK(fresh.init(opened.model, {arena.data, arena.size - 1}).code == ErrorCode::kArenaTooSmall);
 }

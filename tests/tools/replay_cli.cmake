@@ -48,3 +48,15 @@ list(LENGTH lines line_count)
 if(NOT line_count EQUAL 2)
   message(FATAL_ERROR "expected 2 action rows, got '${first}'")
 endif()
+
+# A device is written in place, never replaced by a renamed file (that once turned /dev/null
+# into a regular file).
+execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output /dev/null
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR EXISTS /dev/null.partial)
+  message(FATAL_ERROR "output to /dev/null: rc ${rc}, '${err}'")
+endif()
+execute_process(COMMAND sh -c "test -c /dev/null" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "/dev/null is no longer a character device")
+endif()

@@ -34,8 +34,10 @@ void write_bytes(const std::string& path, const uint8_t* data, size_t size, bool
   struct stat st {};
   if (!force && ::stat(path.c_str(), &st) == 0)
     throw ToolError("output " + path + " already exists; pass --force to overwrite it");
-  if (force && ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw ToolError("output " + path + " is a directory");
+  // The blob replaces the output by rename, which would swap a device (/dev/null) or a pipe for
+  // a regular file: only regular files are overwritten.
+  if (force && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw ToolError("output " + path + " is not a regular file");
   std::string temp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(&temp[0]);
   if (fd < 0) throw ToolError("cannot create a temporary file beside " + path + ": " + os_error());

@@ -51,14 +51,19 @@ int run(const Options& options) {
   }
 
   // Actions go to a temporary file renamed at the end, so a failed run leaves no partial output.
+  // Anything but a regular file (a device such as /dev/null, a pipe) is written in place.
   std::ofstream output_file;
   std::string temporary;
   if (options.output != "-") {
-    if (std::filesystem::exists(options.output) && !options.force)
+    const auto kind = std::filesystem::status(options.output).type();
+    const bool exists = kind != std::filesystem::file_type::not_found;
+    const bool regular = !exists || kind == std::filesystem::file_type::regular;
+    if (exists && regular && !options.force)
       throw ToolError(options.output + ": exists; pass --force to overwrite it");
-    temporary = options.output + ".partial";
-    output_file.open(temporary, std::ios::trunc);
-    if (!output_file) throw ToolError(temporary + ": cannot open for writing");
+    temporary = regular ? options.output + ".partial" : "";
+    const std::string& target = regular ? temporary : options.output;
+    output_file.open(target, std::ios::trunc);
+    if (!output_file) throw ToolError(target + ": cannot open for writing");
   }
   std::ostream& output = options.output == "-" ? std::cout : output_file;
 
