@@ -7,6 +7,8 @@ add_library(flipnet_runtime STATIC
   activation.cc
   dense_layer.cc
   real_fft.cc
+  real_fft_direct.cc
+  real_fft_bluestein.cc
   spectral_window.cc
   temporal_window.cc
   input_stage.cc
