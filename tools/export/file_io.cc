@@ -71,16 +71,6 @@ void write_bytes(const std::string& path, const uint8_t* data, size_t size, bool
 
 }  // namespace
 
-std::vector<uint8_t> read_whole_file(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw ToolError("cannot read " + path + ": " + os_error());
-  if (S_ISDIR(st.st_mode)) throw ToolError("cannot read " + path + ": it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ToolError("cannot read " + path + ": " + os_error());
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
-                              std::istreambuf_iterator<char>());
-}
-
 bool looks_like_blob(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;

@@ -1,5 +1,5 @@
-// Files for the host tool: whole-file reads, and writes that never leave a half-written output
-// and never replace an existing one unless asked (--force).
+// Files for the host tool: writes that never leave a half-written output and never replace an
+// existing one unless asked (--force). Whole-file reads are read_file_bytes (checkpoint/).
 #pragma once
 
 #include <cstdint>
@@ -7,8 +7,6 @@
 #include <vector>
 
 namespace flipnet::tools {
-
-std::vector<uint8_t> read_whole_file(const std::string& path);  // ToolError if unreadable
 
 // Does the file start with the blob magic "FLIPNET\0"? False if unreadable or shorter.
 bool looks_like_blob(const std::string& path);

@@ -13,6 +13,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/export/activation_names.h"
 #include "tools/export/c_array.h"
+#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"
 #include "tools/export/file_io.h"
@@ -97,7 +98,7 @@ int run_inspect(const Cli& cli) {
   if (!cli.input.empty() || !cli.output.empty() || !cli.c_array.empty() || !cli.values.empty() ||
       cli.force || !cli.iteration_file.empty())
     throw ToolError("--inspect takes only the blob to inspect, no other arguments");
-  const ft::InspectReport report = ft::inspect_blob(ft::read_whole_file(cli.inspect), cli.inspect);
+  const ft::InspectReport report = ft::inspect_blob(ft::read_file_bytes(cli.inspect), cli.inspect);
   std::cout << report.text;
   if (!report.ok) throw ToolError(cli.inspect + ": the runtime refuses this blob: " + report.error);
   return 0;
@@ -122,7 +123,7 @@ int run_export(const Cli& cli) {
       const std::string flag = cli.values.empty() ? "--iteration-file" : cli.values.begin()->first;
       throw ToolError(flag + " does not apply when the input " + cli.input + " is already a blob");
     }
-    const std::vector<uint8_t> blob = ft::read_whole_file(cli.input);
+    const std::vector<uint8_t> blob = ft::read_file_bytes(cli.input);
     ft::require_runtime_accepts(blob.data(), blob.size(), cli.input);
     ft::write_file_atomically(cli.output, ft::make_c_array_header(blob, cli.c_array, cli.input),
                               cli.force);
