@@ -32,32 +32,22 @@ float LipschitzHead::local_k(const float* x) {
 void LipschitzHead::evaluate(const float* x, float* out) {
   const Model& m = *model_;
   const uint32_t layers = m.policy_layer_count;
-  // Forward through f, keeping each layer's pre-activation and slope; the post-activation is
-  // written to `slopes_` first and then replaced by the slope in place.
+  // Forward through f, keeping each layer's pre-activation; the post-activations are written to
+  // `slopes_` and, once the forward pass no longer needs them, replaced by the slopes in place.
   const float* current = x;
   for (uint32_t j = 0; j < layers; ++j) {
     const DenseLayer& layer = m.policy_layers[j];
-    float* pre = pre_ + offsets_[j];
     float* post = slopes_ + offsets_[j];
-    layer.affine(current, pre);
-    for (uint32_t i = 0; i < layer.outputs; ++i) post[i] = pre[i];
+    layer.affine(current, pre_ + offsets_[j]);
+    for (uint32_t i = 0; i < layer.outputs; ++i) post[i] = pre_[offsets_[j] + i];
     apply_activation(layer.activation, post, layer.outputs);
-    if (j + 1 == layers) {
-      for (uint32_t i = 0; i < layer.outputs; ++i) out[i] = post[i];
-    }
     current = post;
-    // post is still needed as the next layer's input; its slope is computed after that layer.
-    if (j > 0) {
-      const DenseLayer& previous = m.policy_layers[j - 1];
-      float* prev_post = slopes_ + offsets_[j - 1];
-      activation_slope(previous.activation, pre_ + offsets_[j - 1], prev_post, prev_post,
-                       previous.outputs);
-    }
   }
-  {
-    const DenseLayer& last = m.policy_layers[layers - 1];
-    float* post = slopes_ + offsets_[layers - 1];
-    activation_slope(last.activation, pre_ + offsets_[layers - 1], post, post, last.outputs);
+  for (uint32_t i = 0; i < m.action_dim; ++i) out[i] = current[i];
+  for (uint32_t j = 0; j < layers; ++j) {
+    const DenseLayer& layer = m.policy_layers[j];
+    float* post = slopes_ + offsets_[j];
+    activation_slope(layer.activation, pre_ + offsets_[j], post, post, layer.outputs);
   }
 
   // Each row i of J_f: start at slope_L[i] * W_L[i, :], then through (diag(slope_j) W_j) back.

@@ -5,9 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "runtime/blob_view.h"
-#include "runtime/model.h"
-#include "runtime/policy.h"
+#include "tests/support/opened_policy.h"
 #include "tools/export/aligned_bytes.h"
 #include "tools/export/exporter.h"
 
@@ -16,10 +14,7 @@ namespace flipnet::testing {
 struct RunningCase {
   tools::ExportResult exported;
   std::unique_ptr<tools::AlignedBytes> blob;
-  std::unique_ptr<tools::AlignedBytes> arena;
-  BlobView view;
-  Model model;
-  Policy policy;
+  OpenedPolicy opened;
 };
 
 inline tools::ExportOptions flipnet_options(tools::FftFlag fft, blob::Activation hidden,
@@ -41,10 +36,7 @@ inline std::unique_ptr<RunningCase> run_golden_case(const std::string& name,
   auto c = std::make_unique<RunningCase>();
   c->exported = tools::export_blob(options);
   c->blob = std::make_unique<tools::AlignedBytes>(c->exported.blob);
-  if (!BlobView::open(c->blob->span(), &c->view).ok()) return nullptr;
-  if (!prepare_model(c->view, &c->model).ok()) return nullptr;
-  c->arena = std::make_unique<tools::AlignedBytes>(Policy::arena_bytes(c->model));
-  if (!c->policy.init(c->model, c->arena->mutable_span()).ok()) return nullptr;
+  if (!c->opened.open(c->blob->span())) return nullptr;
   return c;
 }
 

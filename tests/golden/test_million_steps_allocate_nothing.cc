@@ -22,7 +22,7 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
   INFO("case " << name);
   auto c = flipnet::testing::run_golden_case(name, options);
   REQUIRE(c != nullptr);
-  const uint32_t d = c->model.obs_dim, a = c->model.action_dim;
+  const uint32_t d = c->opened.model.obs_dim, a = c->opened.model.action_dim;
   // A recorded-looking stream: a few hundred distinct rows cycled, prepared before counting.
   std::mt19937 rng(11);
   std::normal_distribution<float> normal(0.0f, 1.0f);
@@ -33,9 +33,9 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
 
   flipnet::testing::AllocationCounter counter;
   for (uint64_t t = 0; t < steps; ++t) {
-    if (t % 100000 == 99999) c->policy.reset();
+    if (t % 100000 == 99999) c->opened.policy.reset();
     const float* obs = rows.data() + (t % 257) * d;
-    failures += c->policy.step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
+    failures += c->opened.policy.step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
     checksum += action[0];
   }
   const size_t allocations = counter.stop();

@@ -15,6 +15,7 @@
 #include "runtime/model.h"
 #include "runtime/policy.h"
 #include "runtime/span.h"
+#include "tests/support/opened_policy.h"
 
 namespace flipnet::testing {
 
@@ -68,26 +69,6 @@ class BlobFixture {
  private:
   std::vector<uint8_t> storage_;
   size_t size_ = 0;
-};
-
-// A blob opened, prepared and bound to a policy over an aligned arena of exactly the reported size.
-struct OpenedPolicy {
-  BlobView view;
-  Model model;
-  Policy policy;
-  std::vector<uint8_t> storage;
-  MutableByteSpan arena;
-
-  // False (and a partly built object) if any step is refused.
-  bool open(ByteSpan bytes) {
-    if (!BlobView::open(bytes, &view).ok() || !prepare_model(view, &model).ok()) return false;
-    const size_t bytes_needed = Policy::arena_bytes(model);
-    if (bytes_needed == 0 || bytes_needed > (size_t{1} << 26)) return false;
-    storage.assign(bytes_needed + 16, 0);
-    const auto address = reinterpret_cast<uintptr_t>(storage.data());
-    arena = MutableByteSpan(storage.data() + ((16 - address % 16) % 16), bytes_needed);
-    return policy.init(model, arena).ok();
-  }
 };
 
 }  // namespace flipnet::testing
