@@ -14,6 +14,13 @@ add_library(flipnet_runtime STATIC
   input_stage.cc
   lipschitz_head.cc
   policy.cc
+  can/can_frame.cc
+  can/signal_layout.cc
+  can/signal_bits.cc
+  can/signal_scaling.cc
+  can/signal_codec.cc
+  can/crc16.cc
+  can/e2e_profile05.cc
 )
 target_include_directories(flipnet_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)

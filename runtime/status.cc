@@ -70,6 +70,22 @@ const char* error_message(ErrorCode code) {
       return "self-test failed: result differs from the exporter's";
     case ErrorCode::kFftUnsupported:
       return "FFT length not supported";
+    case ErrorCode::kBadCanId:
+      return "CAN identifier does not fit 11 bits (29 bits when extended)";
+    case ErrorCode::kBadPayloadLength:
+      return "payload length is not a CAN length (0-8) or CAN FD length (12-64), or disagrees";
+    case ErrorCode::kBadSignalLength:
+      return "signal length is not 1-64 bits, or not 32/64 bits for a float";
+    case ErrorCode::kSignalOutsidePayload:
+      return "signal bits lie outside the payload";
+    case ErrorCode::kBadSignalScaling:
+      return "signal factor is zero or not finite, or its offset is not finite";
+    case ErrorCode::kBadSignalRange:
+      return "signal range is not finite, inverted, or holds no raw value";
+    case ErrorCode::kValueIsNaN:
+      return "value to encode is NaN";
+    case ErrorCode::kBadE2eConfig:
+      return "E2E configuration does not fit the data (length, offset or max delta counter)";
   }
   return "unknown error code";
 }

@@ -43,6 +43,15 @@ enum class ErrorCode : uint16_t {
   kSelfTestMissing,
   kSelfTestFailed,
   kFftUnsupported,
+  // CAN signals and AUTOSAR E2E (runtime/can/).
+  kBadCanId,
+  kBadPayloadLength,
+  kBadSignalLength,
+  kSignalOutsidePayload,
+  kBadSignalScaling,
+  kBadSignalRange,
+  kValueIsNaN,
+  kBadE2eConfig,
 };
 
 // Text for a code, e.g. "CRC mismatch: blob is corrupted". Never null.
