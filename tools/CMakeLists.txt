@@ -1,8 +1,7 @@
-# Host tools. The checkpoint readers are built only once their CMakeLists.txt exists.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/export/checkpoint/CMakeLists.txt)
-  add_subdirectory(export/checkpoint)
-endif()
-add_subdirectory(export)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/replay/CMakeLists.txt)
-  add_subdirectory(replay)
-endif()
+# Host tools. A tool folder is built once its CMakeLists.txt exists.
+add_subdirectory(common)
+foreach(dir export/checkpoint export replay sim dbc)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,4 +1,4 @@
-#include "tools/export/file_io.h"
+#include "tools/common/file_io.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-// Host tools (exporter, replay) report a bad input by throwing ToolError with a message that names
+// Host tools (exporter, replay, simulator) report a bad input by throwing ToolError with a message that names
 // the file and the place; main() prints it and exits non-zero. The runtime never throws: it
 // returns flipnet::Status instead.
 #pragma once

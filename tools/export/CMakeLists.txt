@@ -16,7 +16,6 @@ add_library(flipnet_export STATIC
   dft.cc
   export_options.cc
   exporter.cc
-  file_io.cc
   flipnet_filter.cc
   gops_settings.cc
   inspect.cc
@@ -34,7 +33,7 @@ add_library(flipnet_export STATIC
 # Includes are written from the repository root ("tools/export/model_spec.h").
 target_include_directories(flipnet_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_runtime
+target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_runtime flipnet_tool_files
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flipnet-export main.cc)

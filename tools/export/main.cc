@@ -16,7 +16,7 @@
 #include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"
-#include "tools/export/file_io.h"
+#include "tools/common/file_io.h"
 #include "tools/export/inspect.h"
 #include "tools/export/runtime_check.h"
 #include "tools/export/version.h"

@@ -1,0 +1,33 @@
+# flipnet-sim: software-in-the-loop simulator (host tool, exceptions allowed). Everything but
+# main.cc is the library flipnet_sim, which tests/sim links.
+add_library(flipnet_sim STATIC
+  closed_loop.cc
+  controller_choice.cc
+  double_integrator.cc
+  experiment.cc
+  lane_keeping.cc
+  lqr_controller.cc
+  lqr_gain.cc
+  number_text.cc
+  observation_noise.cc
+  plant.cc
+  plant_catalog.cc
+  policy_controller.cc
+  report_json.cc
+  run_metrics.cc
+  run_statistics.cc
+  sim_plan.cc
+  sim_random.cc
+  summary_text.cc
+  svg_plot.cc
+  trace_csv.cc
+  trace_svg.cc
+)
+target_include_directories(flipnet_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_sim PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet_sim PUBLIC flipnet_port_linux Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(flipnet-sim main.cc)
+target_compile_options(flipnet-sim PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet-sim PRIVATE flipnet_sim flipnet_tool_files CLI11::CLI11)
