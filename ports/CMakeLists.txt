@@ -2,6 +2,12 @@
 add_library(flipnet_port_linux STATIC
   linux/file_bytes.cc
   linux/loaded_policy.cc
+  linux/can_port_error.cc
+  linux/can_id_filters.cc
+  linux/can_bus_state.cc
+  linux/can_kernel_frame.cc
+  linux/can_socket_open.cc
+  linux/can_socket_io.cc
 )
 target_include_directories(flipnet_port_linux PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_port_linux PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)

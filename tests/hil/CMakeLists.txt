@@ -1,0 +1,58 @@
+# The SocketCAN port (ports/linux/can_*): host unit tests that need no CAN (test_can_port, named
+# can_port.*), and HIL tests on a real kernel CAN stack, each CTest entry one run of
+# scripts/can-bench.sh (User-Mode Linux, or native vcan) with a batch of cases (label hil).
+add_executable(test_can_port
+  host/test_main.cc
+  host/test_bus_state_decoder.cc
+  host/test_can_id_filters.cc
+  host/test_kernel_frame_conversion.cc
+  host/test_port_errors_name_the_interface.cc
+  host/test_realtime_to_monotonic.cc
+  host/test_candump_line_parsing.cc
+  candump_line.cc
+)
+target_compile_options(test_can_port PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(test_can_port PRIVATE flipnet_port_linux Catch2::Catch2)
+catch_discover_tests(test_can_port TEST_PREFIX "can_port.")
+
+# ASan reserves its shadow memory at fixed addresses up to 0x10007fff8000; a UML guest's address
+# space ends near 0x7fc0000000, so sanitized binaries abort there. The HIL tests run in the plain
+# build only; the host tests above run in both.
+if(FLIPNET_SANITIZE)
+  message(STATUS "tests/hil: HIL tests left out of the sanitizer build (ASan cannot run in UML)")
+  return()
+endif()
+
+add_executable(test_can_port_hil
+  hil_main.cc
+  peer_process.cc
+  candump_line.cc
+  port_helpers.cc
+  test_port_frames_reach_candump_and_python_can.cc
+  test_peer_frames_arrive_through_the_filter.cc
+  test_fd_binding_on_classic_interface_is_refused.cc
+  test_drain_bound_and_flood.cc
+  test_tx_queue_full_is_a_counted_drop.cc
+  test_link_down_up_and_removal_recover.cc
+  test_injected_error_frames_drive_bus_state.cc
+  test_port_io_allocates_nothing.cc
+)
+target_compile_options(test_can_port_hil PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_can_port_hil PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+target_link_libraries(test_can_port_hil PRIVATE flipnet_port_linux flipnet_allocation_counter
+  Catch2::Catch2)
+
+set(can_bench ${PROJECT_SOURCE_DIR}/scripts/can-bench.sh)
+set(hil_binary $<TARGET_FILE:test_can_port_hil>)
+# One boot each; the two batches can run in parallel (ctest -j2).
+add_test(NAME hil.can_port_frames_against_can_utils_and_python_can
+  COMMAND ${can_bench} --timeout 280 -- ${hil_binary} [frames])
+add_test(NAME hil.can_port_faults_drops_link_events_and_error_frames
+  COMMAND ${can_bench} --timeout 280 -- ${hil_binary} [faults])
+add_test(NAME hil.bench_carries_exit_status_output_and_mtus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_self_test.sh ${can_bench})
+set_tests_properties(
+  hil.can_port_frames_against_can_utils_and_python_can
+  hil.can_port_faults_drops_link_events_and_error_frames
+  hil.bench_carries_exit_status_output_and_mtus
+  PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
