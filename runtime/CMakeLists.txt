@@ -21,6 +21,9 @@ add_library(flipnet_runtime STATIC
   can/signal_codec.cc
   can/crc16.cc
   can/e2e_profile05.cc
+  can/io_binding.cc
+  can/observation_slots.cc
+  can/action_frames.cc
 )
 target_include_directories(flipnet_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)

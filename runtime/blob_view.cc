@@ -50,6 +50,7 @@ bool is_known_kind(uint32_t kind) {
     case blob::SectionKind::kLayers:
     case blob::SectionKind::kTensors:
     case blob::SectionKind::kWeights:
+    case blob::SectionKind::kIo:
     case blob::SectionKind::kMetadata:
       return true;
   }
@@ -109,7 +110,7 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
   const auto* sections =
       reinterpret_cast<const blob::SectionRecord*>(bytes.data + h.section_table_offset);
 
-  const blob::SectionRecord* found[5] = {};  // by kind 1..4, and metadata
+  const blob::SectionRecord* found[6] = {};  // by kind 1..5, and metadata
   for (uint32_t i = 0; i < h.section_count; ++i) {
     const blob::SectionRecord& s = sections[i];
     if (!is_aligned(s.offset)) return Status::Error(ErrorCode::kSectionMisaligned, "section", i);
@@ -164,6 +165,10 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
   out->layer_count_ = layers->count;
   out->tensors_ = tensor_records;
   out->tensor_count_ = tensors->count;
+  if (const auto* io = found[static_cast<uint32_t>(blob::SectionKind::kIo)]) {
+    out->io_ = ByteSpan(bytes.data + io->offset, io->bytes);  // prepare_io_binding checks it
+    out->io_count_ = io->count;
+  }
   if (const auto* meta = found[0]) {
     out->metadata_ =
         Span<const char>(reinterpret_cast<const char*>(bytes.data + meta->offset), meta->bytes);

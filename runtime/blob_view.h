@@ -35,6 +35,10 @@ class BlobView {
   // Metadata text ("key=value\n" lines), empty if the blob has none. Not NUL-terminated.
   Span<const char> metadata() const { return metadata_; }
   ByteSpan bytes() const { return bytes_; }
+  // The CAN binding section (kIo) as bytes, empty if the blob has none; runtime/can/io_binding.h
+  // validates and reads it. io_count() is its section record's count field.
+  ByteSpan io_section() const { return io_; }
+  uint32_t io_count() const { return io_count_; }
 
  private:
   ByteSpan bytes_;
@@ -45,6 +49,8 @@ class BlobView {
   const blob::TensorRecord* tensors_ = nullptr;
   uint32_t tensor_count_ = 0;
   Span<const char> metadata_;
+  ByteSpan io_;
+  uint32_t io_count_ = 0;
 };
 
 }  // namespace flipnet

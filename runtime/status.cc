@@ -86,6 +86,16 @@ const char* error_message(ErrorCode code) {
       return "value to encode is NaN";
     case ErrorCode::kBadE2eConfig:
       return "E2E configuration does not fit the data (length, offset or max delta counter)";
+    case ErrorCode::kIoIndexOutOfRange:
+      return "I/O record refers to a message, signal or model index that does not exist";
+    case ErrorCode::kIoBindingIncomplete:
+      return "I/O binding does not bind every model input and output exactly once";
+    case ErrorCode::kIoDuplicateMessage:
+      return "two bound CAN messages share an identifier";
+    case ErrorCode::kIoBadTimeout:
+      return "receive message has no timeout, or a send message has one";
+    case ErrorCode::kSignalOverlapsE2eHeader:
+      return "signal overlaps the E2E header (CRC and counter bytes)";
   }
   return "unknown error code";
 }

@@ -52,6 +52,12 @@ enum class ErrorCode : uint16_t {
   kBadSignalRange,
   kValueIsNaN,
   kBadE2eConfig,
+  // The CAN binding of the I/O section (runtime/can/io_binding.h).
+  kIoIndexOutOfRange,
+  kIoBindingIncomplete,
+  kIoDuplicateMessage,
+  kIoBadTimeout,
+  kSignalOverlapsE2eHeader,
 };
 
 // Text for a code, e.g. "CRC mismatch: blob is corrupted". Never null.

@@ -26,6 +26,22 @@ target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_export PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 catch_discover_tests(test_export TEST_PREFIX "export.")
 
+# The CAN binding through the exporter and the runtime (tests/export/fixtures/binding.dbc).
+add_executable(test_can_binding
+  test_main.cc
+  can_binding_fixture.cc
+  test_can_binding_allocates_nothing.cc
+  test_can_binding_encodes_action_frames.cc
+  test_can_binding_export_rules.cc
+  test_can_binding_receives_golden_frames.cc
+  test_can_binding_records_are_validated.cc
+)
+target_link_libraries(test_can_binding PRIVATE flipnet_export_test_models flipnet_allocation_counter
+                      Catch2::Catch2)
+target_compile_options(test_can_binding PRIVATE ${FLIPNET_WARNINGS})
+target_compile_definitions(test_can_binding PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+catch_discover_tests(test_can_binding TEST_PREFIX "export.can_binding.")
+
 add_executable(make_test_checkpoint make_test_checkpoint.cc)
 target_link_libraries(make_test_checkpoint PRIVATE flipnet_export_test_models)
 
@@ -125,3 +141,38 @@ export_cli_error("inspect_garbage" EXPECT "garbage.bin: not a valid FlipNet blob
   ARGS --inspect garbage.bin)
 export_cli_error("inspect_with_extra_arguments" EXPECT "--inspect takes only the blob"
   ARGS --inspect flipnet2d.flip -o y.flip NEEDS cli_blob)
+
+# --- The CAN binding on the command line (fixtures/binding.dbc; mlp.safetensors: 3 in, 2 out) ---
+set(dbc ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/binding.dbc)
+set(bind --activation relu --dbc ${dbc})
+set(good_obs --obs Temperature,AverageRadius,WheelRaw)
+set(good_act --act Torque,SteerRequest.Steer)
+export_cli("bind_can_signals" EXPECT "wrote bound.flip: mlp"
+  ARGS mlp.safetensors -o bound.flip --force ${bind} ${good_obs} ${good_act}
+       --e2e WheelSpeeds:0x1234 --e2e SteerRequest:321:2 --rx-timeout-ms ExampleMessage:250
+  NEEDS cli_checkpoints FIXTURE cli_bound_blob)
+export_cli("inspect_shows_the_binding"
+  EXPECT "CAN binding \\(4 messages, 5 signals\\):\n  message 0  id 0x120 standard CAN  rx  8 bytes  cycle 10 ms  timeout 30 ms  E2E P05 DataID 0x1234 header byte 0 max delta 1\n    obs\\[2\\]  24\\|16@1\\+ integer  \\(1,0\\) \\[0\\|65535\\]\n  message 1  id 0x1F0 standard CAN  rx  8 bytes  cycle 100 ms  timeout 250 ms  no E2E\n    obs\\[0\\]  0\\|12@0- integer  \\(0.01,250\\).*message 3  id 0x413 standard CAN  tx  8 bytes  cycle 20 ms  E2E P05 DataID 0x0141 header byte 0 max delta 2\n    act\\[1\\]  24\\|16@1- integer.*IO +offset"
+  ARGS --inspect bound.flip NEEDS cli_bound_blob)
+export_cli_error("bind_obs_count_differs_from_obs_dim" EXPECT "--obs names 2 signals but the model has obs_dim 3"
+  ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,WheelRaw ${good_act} NEEDS cli_checkpoints)
+export_cli_error("bind_unknown_signal" EXPECT "--act item 1: .*binding.dbc: no signal 'Torq' in any message"
+  ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} --act Torq,Steer NEEDS cli_checkpoints)
+export_cli_error("bind_ambiguous_signal" EXPECT "signal 'Status' is in 2 messages; name one of WheelSpeeds.Status, NoCycle.Status"
+  ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,AverageRadius,Status ${good_act} NEEDS cli_checkpoints)
+export_cli_error("bind_multiplexed_signal" EXPECT "binding.dbc:31: signal 'Muxed.PageA' is multiplexed"
+  ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,AverageRadius,PageA ${good_act} NEEDS cli_checkpoints)
+export_cli_error("bind_signal_with_a_defect" EXPECT "--obs item 3: .*binding.dbc:39: signal .TooLong. .*does not fit message .Short."
+  ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,AverageRadius,TooLong ${good_act} NEEDS cli_checkpoints)
+export_cli_error("bind_message_both_received_and_sent" EXPECT "message 'WheelSpeeds' .*binding.dbc:14\\) would be both received"
+  ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} --act Torque,WheelSpeeds.Status NEEDS cli_checkpoints)
+export_cli_error("bind_e2e_on_unknown_message" EXPECT "--e2e Nope: .*binding.dbc: no message named or with id 'Nope'"
+  ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} ${good_act} --e2e Nope:1 NEEDS cli_checkpoints)
+export_cli_error("bind_e2e_header_under_a_signal" EXPECT "binding.dbc:12: signal 'ExampleMessage.Temperature' \\(bytes 0-2\\) overlaps the E2E header"
+  ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} ${good_act} --e2e ExampleMessage:7 NEEDS cli_checkpoints)
+export_cli_error("bind_receive_message_without_cycle_time" EXPECT "message 'NoCycle' .*binding.dbc:18\\) is received .*has no GenMsgCycleTime; .*--rx-timeout-ms NoCycle:MS"
+  ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,AverageRadius,Pressure ${good_act} NEEDS cli_checkpoints)
+export_cli_error("bind_obs_without_dbc" EXPECT "--obs binds CAN signals: it needs --dbc FILE"
+  ARGS mlp.safetensors -o x.flip --activation relu ${good_obs} NEEDS cli_checkpoints)
+export_cli_error("bind_dbc_without_act" EXPECT "--dbc needs both --obs and --act"
+  ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} NEEDS cli_checkpoints)

@@ -1,6 +1,6 @@
-// Host tools (exporter, replay, simulator) report a bad input by throwing ToolError with a message that names
-// the file and the place; main() prints it and exits non-zero. The runtime never throws: it
-// returns flipnet::Status instead.
+// Host tools (exporter, replay, simulator) report a bad input by throwing ToolError with a message
+// that names the file and the place; main() prints it and exits non-zero. The runtime never throws:
+// it returns flipnet::Status instead.
 #pragma once
 
 #include <stdexcept>

@@ -12,6 +12,10 @@ add_library(flipnet_export STATIC
   blob_plan.cc
   blob_writer.cc
   c_array.cc
+  can_binding.cc
+  can_binding_flags.cc
+  can_bound_signal.cc
+  can_e2e_binding.cc
   dense_chain.cc
   dft.cc
   export_options.cc
@@ -19,6 +23,8 @@ add_library(flipnet_export STATIC
   flipnet_filter.cc
   gops_settings.cc
   inspect.cc
+  inspect_binding.cc
+  io_plan.cc
   key_layout.cc
   model_detection.cc
   number_format.cc
@@ -33,7 +39,7 @@ add_library(flipnet_export STATIC
 # Includes are written from the repository root ("tools/export/model_spec.h").
 target_include_directories(flipnet_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_runtime flipnet_tool_files
+target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_dbc flipnet_runtime flipnet_tool_files
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flipnet-export main.cc)

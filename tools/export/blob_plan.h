@@ -6,10 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "runtime/blob_format.h"
+#include "tools/export/io_plan.h"
 #include "tools/export/model_spec.h"
 #include "tools/export/self_test.h"
 
@@ -30,7 +32,8 @@ struct BlobPlan {
   blob::ModelRecord model{};
   std::vector<blob::LayerRecord> layers;
   std::vector<PlannedTensor> tensors;
-  std::string metadata;  // "key=value\n" lines
+  std::string metadata;      // "key=value\n" lines
+  std::optional<IoPlan> io;  // the CAN binding (kIo section), with --dbc
 };
 
 BlobPlan plan_blob(const ModelSpec& spec, const SelfTestVector& self_test);

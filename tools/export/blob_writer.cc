@@ -36,11 +36,14 @@ uint32_t checked_u32(uint64_t value) {
 std::vector<uint8_t> serialize_blob(const BlobPlan& plan) {
   if (!host_is_little_endian())
     throw ToolError("the blob format is little-endian; this exporter build runs big-endian");
-  constexpr uint32_t kSections = 5;
-  blob::SectionRecord sections[kSections]{};
+  // Without a binding the table is exactly the five sections of format 1.0's first blobs.
+  const std::vector<uint8_t> io = plan.io ? io_section_bytes(*plan.io) : std::vector<uint8_t>();
+  const uint32_t section_count = plan.io ? 6 : 5;
+  const uint32_t metadata_slot = section_count - 1;
+  blob::SectionRecord sections[6]{};
   uint64_t cursor = sizeof(blob::Header);
   const uint64_t table = align_up(cursor);
-  cursor = table + sizeof sections;
+  cursor = table + uint64_t{section_count} * sizeof(blob::SectionRecord);
 
   auto place = [&cursor](blob::SectionRecord* s, blob::SectionKind kind, uint64_t bytes,
                          uint32_t count) {
@@ -82,7 +85,8 @@ std::vector<uint8_t> serialize_blob(const BlobPlan& plan) {
   }
   cursor = weights_start;
   place(&sections[3], blob::SectionKind::kWeights, align_up(w) - weights_start, 0);
-  place(&sections[4], blob::SectionKind::kMetadata, plan.metadata.size(), 0);
+  if (plan.io) place(&sections[4], blob::SectionKind::kIo, io.size(), 1);
+  place(&sections[metadata_slot], blob::SectionKind::kMetadata, plan.metadata.size(), 0);
   const uint64_t total = align_up(cursor);
 
   std::vector<uint8_t> out(checked_u32(total), 0);
@@ -93,12 +97,12 @@ std::vector<uint8_t> serialize_blob(const BlobPlan& plan) {
   h.byte_order_mark = blob::kByteOrderMark;
   h.header_bytes = sizeof(blob::Header);
   h.blob_bytes = static_cast<uint32_t>(total);
-  h.section_count = kSections;
+  h.section_count = section_count;
   h.section_table_offset = static_cast<uint32_t>(table);
   h.crc32 = 0;
   h.flags = 0;
   put(&out, 0, h);
-  std::memcpy(out.data() + table, sections, sizeof sections);
+  std::memcpy(out.data() + table, sections, section_count * sizeof(blob::SectionRecord));
   put(&out, sections[0].offset, plan.model);
   if (layer_count > 0)
     std::memcpy(out.data() + sections[1].offset, plan.layers.data(), sections[1].bytes);
@@ -109,7 +113,9 @@ std::vector<uint8_t> serialize_blob(const BlobPlan& plan) {
       std::memcpy(out.data() + records[i].offset, plan.tensors[i].values.data(), records[i].bytes);
   }
   if (!plan.metadata.empty())
-    std::memcpy(out.data() + sections[4].offset, plan.metadata.data(), plan.metadata.size());
+    std::memcpy(out.data() + sections[metadata_slot].offset, plan.metadata.data(),
+                plan.metadata.size());
+  if (!io.empty()) std::memcpy(out.data() + sections[4].offset, io.data(), io.size());
   const uint32_t crc = blob_checksum(out.data(), out.size());
   put(&out, blob::kCrcFieldOffset, crc);
   return out;

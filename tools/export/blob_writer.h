@@ -1,7 +1,8 @@
 // BlobPlan -> the bytes of runtime/blob_format.h: Header, section table (MODEL, LAYERS, TENSORS,
-// WEIGHTS, METADATA 0x8001, in that order), each section and every tensor at a multiple of 16,
-// zero padding (the blob's end too), CRC-32/ISO-HDLC over the whole blob with the crc field read
-// as zero. Reserved fields are zero, so the same plan always gives the same bytes.
+// WEIGHTS, [IO with a CAN binding,] METADATA 0x8001, in that order), each section and every tensor
+// at a multiple of 16, zero padding (the blob's end too), CRC-32/ISO-HDLC over the whole blob with
+// the crc field read as zero. Reserved fields are zero, so the same plan always gives the same
+// bytes.
 #pragma once
 
 #include <cstdint>

@@ -161,6 +161,7 @@ void check_flag_combinations(const ExportOptions& o) {
                     " conflicts with --fft 1d: FlipNet applies its input norm only before the "
                     "2-D filter");
   if (o.arch) check_flags_for_arch(o, *o.arch, std::string("--arch ") + arch_flag_name(*o.arch));
+  check_can_flag_combinations(o.can);
 }
 
 void check_flags_for_arch(const ExportOptions& o, ArchFlag arch, const std::string& where) {
@@ -209,7 +210,9 @@ std::string describe_flags(const ExportOptions& o) {
   if (o.output_map) add("--output-map", output_map_flag_name(*o.output_map));
   if (o.action_low) add("--action-low", join(*o.action_low));
   if (o.action_high) add("--action-high", join(*o.action_high));
-  return s.str();
+  // Appended only with a binding, so blobs without one keep their exact bytes.
+  const std::string can = describe_can_flags(o.can);
+  return s.tellp() > 0 ? s.str() + can : (can.empty() ? "" : can.substr(1));
 }
 
 }  // namespace flipnet::tools

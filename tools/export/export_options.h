@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/blob_format.h"
+#include "tools/export/can_binding_flags.h"
 
 namespace flipnet::tools {
 
@@ -36,6 +37,7 @@ struct ExportOptions {
   std::optional<std::vector<double>> action_low;
   std::optional<std::vector<double>> action_high;
   std::optional<uint32_t> obs_len;
+  CanBindingFlags can;  // --dbc, --obs, --act, --e2e, --rx-timeout-ms (can_binding.h)
 };
 
 // Flag values as the command line spells them; each throws ToolError naming the flag.

@@ -4,8 +4,10 @@
 #include <cstring>
 
 #include "tools/common/tool_error.h"
+#include "tools/dbc/dbc_reader.h"
 #include "tools/export/blob_plan.h"
 #include "tools/export/blob_writer.h"
+#include "tools/export/can_binding.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/number_format.h"
 #include "tools/export/runtime_check.h"
@@ -20,7 +22,13 @@ ExportResult export_from_source(const CheckpointSource& source, const ExportOpti
   ExportResult result;
   result.spec = build_model_spec(source, options, &result.warnings);
   const SelfTestVector self_test = make_self_test(result.spec);
-  result.blob = write_blob(result.spec, self_test);
+  BlobPlan plan = plan_blob(result.spec, self_test);
+  if (!options.can.dbc.empty()) {
+    const DbcDatabase db = read_dbc_file(options.can.dbc);
+    result.warnings.insert(result.warnings.end(), db.warnings.begin(), db.warnings.end());
+    plan.io = plan_can_binding(db, options.can, result.spec.obs_dim, result.spec.action_dim);
+  }
+  result.blob = serialize_blob(plan);
   const RuntimeCheck check = check_with_runtime(result.blob.data(), result.blob.size());
   if (check.open.ok() && check.prepare.ok() && check.arena_bytes == 0)
     throw ToolError("the runtime cannot run this model: Policy::arena_bytes is 0 (obs_dim " +

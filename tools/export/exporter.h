@@ -1,6 +1,7 @@
 // The library entry point: checkpoint (or GOPS run) + flags -> a validated blob.
-//   read_checkpoint -> build_model_spec -> make_self_test -> write_blob -> the runtime opens,
-//   prepares and self-tests the bytes (runtime_check.h).
+//   read_checkpoint -> build_model_spec -> make_self_test -> plan_blob [+ plan_can_binding with
+//   --dbc] -> serialize_blob -> the runtime opens, prepares and self-tests the bytes
+//   (runtime_check.h).
 #pragma once
 
 #include <cstdint>

@@ -5,10 +5,13 @@
 
 #include "runtime/activation.h"
 #include "runtime/blob_view.h"
+#include "runtime/can/io_binding.h"
+#include "runtime/model.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/aligned_bytes.h"
 #include "tools/export/blob_plan.h"
 #include "tools/export/export_options.h"
+#include "tools/export/inspect_binding.h"
 #include "tools/export/number_format.h"
 #include "tools/export/runtime_check.h"
 
@@ -42,6 +45,8 @@ const char* section_name(uint32_t kind) {
       return "TENSORS";
     case 4:
       return "WEIGHTS";
+    case 5:
+      return "IO";
     case 0x8001:
       return "METADATA";
   }
@@ -170,6 +175,11 @@ InspectReport inspect_blob(const std::vector<uint8_t>& bytes, const std::string&
     o << "arena " << check.arena_bytes << " bytes (Policy::arena_bytes)";
   if (!check.ok()) o << (check.prepare.ok() ? "; " : "") << "REFUSED: " << check.first_error();
   o << "\n";
+  Model model;
+  can::IoBinding binding;
+  if (!view.io_section().empty() && prepare_model(view, &model).ok() &&
+      can::prepare_io_binding(view, model, &binding).ok())
+    describe_binding(o, binding);
   describe_container(o, view);
   return {o.str(), check.ok(), check.first_error()};
 }

@@ -9,14 +9,15 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
+#include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/activation_names.h"
 #include "tools/export/c_array.h"
 #include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"
-#include "tools/common/file_io.h"
 #include "tools/export/inspect.h"
 #include "tools/export/runtime_check.h"
 #include "tools/export/version.h"
@@ -50,6 +51,12 @@ struct Cli {
   std::string input, output, inspect, c_array, iteration_file;
   bool force = false;
   std::map<std::string, std::string> values;  // model flag -> text, as given
+  std::string dbc, obs, act;                  // the CAN binding (docs/exporter.md)
+  std::vector<std::string> e2e, rx_timeout;
+
+  bool has_binding_flags() const {
+    return !dbc.empty() || !obs.empty() || !act.empty() || !e2e.empty() || !rx_timeout.empty();
+  }
 };
 
 const char* const kModelFlags[] = {
@@ -86,6 +93,11 @@ ft::ExportOptions to_options(const Cli& cli) {
   if (auto v = get("--action-low")) o.action_low = ft::parse_number_list(*v, "--action-low");
   if (auto v = get("--action-high")) o.action_high = ft::parse_number_list(*v, "--action-high");
   if (auto v = get("--obs-len")) o.obs_len = ft::parse_count(*v, "--obs-len");
+  o.can.dbc = cli.dbc;
+  if (!cli.obs.empty()) o.can.obs = ft::parse_signal_list(cli.obs, "--obs");
+  if (!cli.act.empty()) o.can.act = ft::parse_signal_list(cli.act, "--act");
+  o.can.e2e = cli.e2e;
+  o.can.rx_timeout = cli.rx_timeout;
   return o;
 }
 
@@ -96,7 +108,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 int run_inspect(const Cli& cli) {
   if (!cli.input.empty() || !cli.output.empty() || !cli.c_array.empty() || !cli.values.empty() ||
-      cli.force || !cli.iteration_file.empty())
+      cli.force || !cli.iteration_file.empty() || cli.has_binding_flags())
     throw ToolError("--inspect takes only the blob to inspect, no other arguments");
   const ft::InspectReport report = ft::inspect_blob(ft::read_file_bytes(cli.inspect), cli.inspect);
   std::cout << report.text;
@@ -119,8 +131,10 @@ int run_export(const Cli& cli) {
       throw ToolError(cli.input +
                       " is already a FlipNet blob; use --inspect, or --c-array NAME to "
                       "turn it into a header");
-    if (!cli.values.empty() || !cli.iteration_file.empty()) {
-      const std::string flag = cli.values.empty() ? "--iteration-file" : cli.values.begin()->first;
+    if (!cli.values.empty() || !cli.iteration_file.empty() || cli.has_binding_flags()) {
+      const std::string flag = !cli.values.empty()       ? cli.values.begin()->first
+                               : cli.has_binding_flags() ? "--dbc/--obs/--act"
+                                                         : "--iteration-file";
       throw ToolError(flag + " does not apply when the input " + cli.input + " is already a blob");
     }
     const std::vector<uint8_t> blob = ft::read_file_bytes(cli.input);
@@ -186,6 +200,14 @@ int main(int argc, char** argv) {
     app.add_option_function<std::string>(
         flag, [&cli, flag](const std::string& v) { cli.values[flag] = v; }, help[i]);
   }
+  app.add_option("--dbc", cli.dbc, "DBC file: bind model inputs/outputs to its CAN signals");
+  app.add_option("--obs", cli.obs, "SIGNAL[,SIGNAL...]: received signals, one per model input");
+  app.add_option("--act", cli.act, "SIGNAL[,SIGNAL...]: sent signals, one per model output");
+  app.add_option("--e2e", cli.e2e, "MESSAGE:DATA_ID[:MAX_DELTA]: E2E Profile 05 (repeatable)")
+      ->allow_extra_args(false);
+  app.add_option("--rx-timeout-ms", cli.rx_timeout,
+                 "MESSAGE:MS: receive staleness limit (repeatable; default 3 cycle times)")
+      ->allow_extra_args(false);
   app.set_version_flag("--version", std::string(flipnet::tools::kExporterVersion));
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 #include "tools/export/runtime_check.h"
 
 #include "runtime/blob_view.h"
+#include "runtime/can/io_binding.h"
 #include "runtime/model.h"
 #include "runtime/policy.h"
 #include "tools/common/tool_error.h"
@@ -18,6 +19,7 @@ std::string RuntimeCheck::first_error() const {
   if (!prepare.ok()) return "prepare_model: " + status_text(prepare);
   if (!init.ok()) return "Policy::init: " + status_text(init);
   if (!self_test.ok()) return "Policy::run_self_test: " + status_text(self_test);
+  if (!binding.ok()) return "prepare_io_binding: " + status_text(binding);
   return "";
 }
 
@@ -30,6 +32,10 @@ RuntimeCheck check_with_runtime(const uint8_t* data, size_t size) {
   Model model;
   check.prepare = prepare_model(view, &model);
   if (!check.prepare.ok()) return check;
+  if (!view.io_section().empty()) {
+    can::IoBinding binding;
+    check.binding = can::prepare_io_binding(view, model, &binding);
+  }
   check.arena_bytes = Policy::arena_bytes(model);
   if (check.arena_bytes == 0) {
     check.init = Status::Error(ErrorCode::kFftUnsupported, "Policy::arena_bytes is 0");

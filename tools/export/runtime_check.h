@@ -1,5 +1,6 @@
 // The exporter's last step and --inspect's first: hand the blob to the real runtime
-// (BlobView::open, prepare_model, Policy::init and run_self_test) so nothing is written or
+// (BlobView::open, prepare_model, Policy::init, run_self_test and, for a CAN binding,
+// prepare_io_binding) so nothing is written or
 // described that the runtime would refuse or compute differently.
 #pragma once
 
@@ -16,9 +17,12 @@ struct RuntimeCheck {
   flipnet::Status prepare;    // prepare_model (when open is ok)
   flipnet::Status init;       // Policy::init (when prepare is ok)
   flipnet::Status self_test;  // Policy::run_self_test (when init is ok)
+  flipnet::Status binding;    // can::prepare_io_binding (when prepare is ok and a kIo exists)
   size_t arena_bytes = 0;     // Policy::arena_bytes
   float worst_error = 0.0f;   // from run_self_test
-  bool ok() const { return open.ok() && prepare.ok() && init.ok() && self_test.ok(); }
+  bool ok() const {
+    return open.ok() && prepare.ok() && init.ok() && self_test.ok() && binding.ok();
+  }
   std::string first_error() const;  // "BlobView::open: CRC mismatch ..." or ""
 };
 

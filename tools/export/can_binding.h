@@ -1,0 +1,22 @@
+// DBC + --obs/--act/--e2e/--rx-timeout-ms -> the blob's CAN binding (IoPlan), so the ECU never
+// parses text. Every refusal names the flag item and the DBC file and line: an unknown, ambiguous
+// or multiplexed signal (can_bound_signal.h), a message both received and sent, a receive
+// message with no cycle time and no --rx-timeout-ms, E2E problems (can_e2e_binding.h).
+// docs/exporter.md states each rule.
+#pragma once
+
+#include <cstdint>
+
+#include "tools/dbc/dbc_model.h"
+#include "tools/export/can_binding_flags.h"
+#include "tools/export/io_plan.h"
+
+namespace flipnet::tools {
+
+// Receive timeout when --rx-timeout-ms does not give one: this many DBC cycle times.
+constexpr uint32_t kCyclesPerRxTimeout = 3;
+
+IoPlan plan_can_binding(const DbcDatabase& db, const CanBindingFlags& flags, uint32_t obs_dim,
+                        uint32_t action_dim);
+
+}  // namespace flipnet::tools

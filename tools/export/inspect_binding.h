@@ -1,0 +1,14 @@
+// --inspect's view of a CAN binding: each message (id, frame kind, direction, length, cycle and
+// timeout, E2E) and each signal (layout and model index), as the runtime's prepared IoBinding
+// reads them from the blob.
+#pragma once
+
+#include <ostream>
+
+#include "runtime/can/io_binding.h"
+
+namespace flipnet::tools {
+
+void describe_binding(std::ostream& out, const can::IoBinding& binding);
+
+}  // namespace flipnet::tools
