@@ -56,3 +56,40 @@ set_tests_properties(
   hil.can_port_faults_drops_link_events_and_error_frames
   hil.bench_carries_exit_status_output_and_mtus
   PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The CAN binding compiled into a blob, end to end over the kernel stack: make_test_checkpoint's
+# MLP (3 in, 2 out) bound by the real flipnet-export to fixtures/hil_binding.dbc at build time,
+# then received from cansend and python-can and sent to candump and python-can (one boot).
+if(TARGET flipnet-export AND TARGET make_test_checkpoint)
+  set(hil_binding_dir ${CMAKE_CURRENT_BINARY_DIR}/binding)
+  set(hil_binding_dbc ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hil_binding.dbc)
+  set(hil_binding_blob ${hil_binding_dir}/hil_binding.flip)
+  add_custom_command(OUTPUT ${hil_binding_blob}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${hil_binding_dir}
+    COMMAND make_test_checkpoint ${hil_binding_dir}/mlp.safetensors mlp
+    COMMAND flipnet-export ${hil_binding_dir}/mlp.safetensors -o ${hil_binding_blob} --force
+            --activation relu --dbc ${hil_binding_dbc} --obs BrakePressure,YawRate,Speed
+            --act TorqueCmd,SteerCmd --e2e BrakeStatus:0x1234:2
+    DEPENDS make_test_checkpoint flipnet-export ${hil_binding_dbc}
+    COMMENT "flipnet-export: the HIL binding blob"
+    VERBATIM)
+  add_custom_target(hil_binding_blob DEPENDS ${hil_binding_blob})
+
+  add_executable(test_can_binding_hil
+    hil_main.cc
+    peer_process.cc
+    candump_line.cc
+    port_helpers.cc
+    test_exported_binding_against_can_utils_and_python_can.cc
+  )
+  add_dependencies(test_can_binding_hil hil_binding_blob)
+  target_compile_options(test_can_binding_hil PRIVATE ${FLIPNET_WARNINGS})
+  target_compile_definitions(test_can_binding_hil PRIVATE ${FLIPNET_TEST_DEFINITIONS}
+    FLIPNET_HIL_BINDING_BLOB="${hil_binding_blob}")
+  target_link_libraries(test_can_binding_hil PRIVATE flipnet_port_linux Catch2::Catch2)
+
+  add_test(NAME hil.exported_can_binding_against_can_utils_and_python_can
+    COMMAND ${can_bench} --timeout 100 -- $<TARGET_FILE:test_can_binding_hil> [binding])
+  set_tests_properties(hil.exported_can_binding_against_can_utils_and_python_can
+    PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
