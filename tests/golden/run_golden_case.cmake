@@ -1,6 +1,7 @@
 # One golden case through the user's path: flipnet-export CHECKPOINT [ARGS] -> flipnet-replay
 # OBSERVATIONS -> compare with PyTorch's actions. Variables: EXPORT, REPLAY, COMPARE, SOURCE_DIR,
-# WORK_DIR, NAME, CHECKPOINT, ARGS (|-separated), OBSERVATIONS, EXPECTED, TOLERANCE.
+# WORK_DIR, NAME, CHECKPOINT, ARGS (|-separated), OBSERVATIONS, EXPECTED, TOLERANCE, and
+# optionally SHIPPED: a committed blob the export must reproduce byte for byte.
 string(REPLACE "|" ";" ARGS "${ARGS}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(blob "${WORK_DIR}/${NAME}.flip")
@@ -9,6 +10,13 @@ execute_process(COMMAND "${EXPORT}" "${CHECKPOINT}" -o "${blob}" --force ${ARGS}
   WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "flipnet-export failed (${rc})")
+endif()
+if(DEFINED SHIPPED)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${blob}" "${SHIPPED}"
+    RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${SHIPPED} is not what flipnet-export makes of ${CHECKPOINT} today")
+  endif()
 endif()
 execute_process(COMMAND "${REPLAY}" "${blob}" --input "${OBSERVATIONS}" --output "${actions}" --force
   WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc)

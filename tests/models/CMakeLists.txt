@@ -1,0 +1,45 @@
+# The shipped reference models (models/manifest.json): each checkpoint exports to exactly the
+# committed blob, which loads, passes its self-test and reproduces the PyTorch actions the
+# training script recorded, through the real command-line tools.
+set(manifest_path ${PROJECT_SOURCE_DIR}/models/manifest.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+file(READ ${manifest_path} manifest)
+string(JSON model_count LENGTH "${manifest}")
+math(EXPR last "${model_count} - 1")
+foreach(i RANGE ${last})
+  string(JSON task GET "${manifest}" ${i} task)
+  string(JSON net GET "${manifest}" ${i} net)
+  set(folder models/${task})
+  string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
+  set(args "")
+  math(EXPR last_arg "${arg_count} - 1")
+  foreach(a RANGE ${last_arg})
+    string(JSON value GET "${manifest}" ${i} export_args ${a})
+    list(APPEND args "${value}")
+  endforeach()
+  string(REPLACE ";" "|" args_joined "${args}")
+  add_test(NAME models.${task}.${net}
+    COMMAND ${CMAKE_COMMAND}
+      -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
+      -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${task} -DNAME=${net}
+      -DCHECKPOINT=${folder}/${net}.pt "-DARGS=${args_joined}"
+      -DSHIPPED=${PROJECT_SOURCE_DIR}/${folder}/${net}.flip
+      -DOBSERVATIONS=${folder}/${net}-observations.csv
+      -DEXPECTED=${folder}/${net}-expected-actions.csv -DTOLERANCE=1e-5
+      -P ${PROJECT_SOURCE_DIR}/tests/golden/run_golden_case.cmake)
+  set_tests_properties(models.${task}.${net} PROPERTIES LABELS models)
+endforeach()
+
+# What the models are for, as models/README.md states it (the table there gives the figures).
+# Without noise each network must cost at most this multiple of the LQR's.
+set(lqr_margin_double-integrator 1.10)
+set(lqr_margin_lane-keeping 1.20)
+foreach(task double-integrator lane-keeping)
+  add_test(NAME models.${task}.flipnet_smoother_than_mlp_at_equal_cost
+    COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:flipnet-sim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${task}-claims -DTASK=${task} -DRUNS=20
+      -DCLAIM_LEVELS=0.1,0.2,0.3 -DAF_RATIO=3 -DCOST_RATIO=1.10 -DLQR_MARGIN=${lqr_margin_${task}}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_claims.cmake)
+  set_tests_properties(models.${task}.flipnet_smoother_than_mlp_at_equal_cost PROPERTIES LABELS models)
+endforeach()
