@@ -8,7 +8,11 @@ add_library(flipnet_port_linux STATIC
   linux/can_kernel_frame.cc
   linux/can_socket_open.cc
   linux/can_socket_io.cc
+  linux/can_socket_transport.cc
+  linux/stop_signal.cc
+  linux/realtime_setup.cc
+  linux/loop_driver.cc
 )
 target_include_directories(flipnet_port_linux PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_port_linux PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
-target_link_libraries(flipnet_port_linux PUBLIC flipnet_runtime)
+target_link_libraries(flipnet_port_linux PUBLIC flipnet_control flipnet_runtime)

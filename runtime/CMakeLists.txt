@@ -32,3 +32,21 @@ target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptio
 target_compile_definitions(flipnet_runtime PUBLIC EIGEN_MPL2_ONLY)
 target_compile_definitions(flipnet_runtime PRIVATE EIGEN_NO_MALLOC)
 target_link_libraries(flipnet_runtime PUBLIC Eigen3::Eigen kissfft::kissfft-float)
+
+# The ECU control loop (docs/ecu.md): supervisor, deadline grid, safe action, status frame and
+# statistics around the policy and the CAN binding. Same rules as the runtime: no OS header, no
+# heap after init; the port supplies the clock and the bus through runtime/control/can_transport.h.
+add_library(flipnet_control STATIC
+  control/ecu_state.cc
+  control/supervisor.cc
+  control/period_schedule.cc
+  control/safe_action.cc
+  control/status_frame.cc
+  control/latency_histogram.cc
+  control/loop_statistics.cc
+  control/input_check.cc
+  control/control_loop.cc
+)
+target_include_directories(flipnet_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_control PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
+target_link_libraries(flipnet_control PUBLIC flipnet_runtime)

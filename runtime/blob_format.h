@@ -48,12 +48,12 @@ constexpr uint32_t kCrcFieldOffset = 32;
 // other unknown kind is refused, so a newer blob never runs half-understood.
 constexpr uint32_t kOptionalSectionBit = 0x8000u;
 enum class SectionKind : uint32_t {
-  kModel = 1,    // one ModelRecord
-  kLayers = 2,   // LayerRecord[count]
-  kTensors = 3,  // TensorRecord[count], a directory into kWeights
-  kWeights = 4,  // raw tensor data
-  kIo = 5,       // the CAN binding: IoHeader, MessageRecord[], SignalRecord[] (required: an older
-                 // runtime that cannot honour it refuses the blob)
+  kModel = 1,         // one ModelRecord
+  kLayers = 2,        // LayerRecord[count]
+  kTensors = 3,       // TensorRecord[count], a directory into kWeights
+  kWeights = 4,       // raw tensor data
+  kIo = 5,            // the CAN binding: IoHeader, MessageRecord[], SignalRecord[], name table
+                      // (required: an older runtime that cannot honour it refuses the blob)
   kMetadata = 0x8001  // UTF-8 "key=value\n" lines for people (source, hash, exporter version)
 };
 
@@ -166,6 +166,13 @@ struct TensorRecord {
 constexpr uint32_t kMaxIoMessages = 64;
 constexpr uint32_t kMaxIoSignals = 256;
 
+// The name table that may follow the SignalRecords: NUL-terminated names of printable ASCII
+// (0x21..0x7E, which holds the DBC identifier charset), for diagnostics and for naming a message
+// on a command line. Its first byte is NUL, so name_offset 0 always means "no name" and a record
+// left unnamed beside named ones is caught instead of aliasing the first name.
+constexpr uint8_t kFirstNameChar = 0x21;
+constexpr uint8_t kLastNameChar = 0x7E;
+
 enum class IoDirection : uint8_t { kReceive = 0, kTransmit = 1 };
 enum class E2eProfile : uint8_t { kNone = 0, kProfile05 = 5 };
 
@@ -174,7 +181,9 @@ struct IoHeader {
   uint32_t signal_count;   // SignalRecords after them, 1..kMaxIoSignals
   uint32_t obs_count;      // receive signals: must equal obs_dim
   uint32_t action_count;   // transmit signals: must equal action_dim
-  uint32_t reserved[4];
+  // Bytes of the name table after the SignalRecords; 0 = no names (every name_offset is 0).
+  uint32_t name_table_bytes;
+  uint32_t reserved[3];
 };
 
 struct MessageRecord {
@@ -190,20 +199,24 @@ struct MessageRecord {
   can::E2eP05Config e2e;  // offset 20: with kProfile05, else all zero
   uint32_t first_signal;  // offset 28: this message's signals are [first, first + count)
   uint32_t signal_count;  // offset 32: >= 1
-  uint32_t reserved1;
+  uint32_t name_offset;   // offset 36: the DBC message name in the name table (0 = no names)
 };
 
 struct SignalRecord {
   can::SignalLayout layout;  // offset 0
   uint32_t message_index;    // offset 40: the MessageRecord carrying it
   uint32_t model_index;      // offset 44: observation index (receive) or action index (send)
-  uint32_t reserved[2];
+  uint32_t name_offset;      // offset 48: the DBC signal name in the name table (0 = no names)
+  uint32_t reserved;
 };
 
-static_assert(sizeof(IoHeader) == 32, "I/O header layout");
-static_assert(sizeof(MessageRecord) == 40 && offsetof(MessageRecord, e2e) == 20,
+static_assert(sizeof(IoHeader) == 32 && offsetof(IoHeader, name_table_bytes) == 16,
+              "I/O header layout");
+static_assert(sizeof(MessageRecord) == 40 && offsetof(MessageRecord, e2e) == 20 &&
+                  offsetof(MessageRecord, name_offset) == 36,
               "message record layout");
-static_assert(sizeof(SignalRecord) == 56 && offsetof(SignalRecord, message_index) == 40,
+static_assert(sizeof(SignalRecord) == 56 && offsetof(SignalRecord, message_index) == 40 &&
+                  offsetof(SignalRecord, name_offset) == 48,
               "signal record layout");
 
 static_assert(sizeof(Header) == 64, "blob header layout");

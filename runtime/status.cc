@@ -96,6 +96,18 @@ const char* error_message(ErrorCode code) {
       return "receive message has no timeout, or a send message has one";
     case ErrorCode::kSignalOverlapsE2eHeader:
       return "signal overlaps the E2E header (CRC and counter bytes)";
+    case ErrorCode::kIoNameOutOfBounds:
+      return "I/O name offset lies outside the name table";
+    case ErrorCode::kIoNameUnterminated:
+      return "I/O name has no NUL before the end of the name table";
+    case ErrorCode::kIoNameNotPrintable:
+      return "I/O name has a character outside printable ASCII (0x21-0x7E)";
+    case ErrorCode::kIoNameEmpty:
+      return "I/O name is empty";
+    case ErrorCode::kIoNameMissing:
+      return "I/O names are on some records but not on this one";
+    case ErrorCode::kIoDuplicateName:
+      return "two bound CAN messages share a name";
   }
   return "unknown error code";
 }

@@ -58,6 +58,13 @@ enum class ErrorCode : uint16_t {
   kIoDuplicateMessage,
   kIoBadTimeout,
   kSignalOverlapsE2eHeader,
+  // The name table of the I/O section.
+  kIoNameOutOfBounds,
+  kIoNameUnterminated,
+  kIoNameNotPrintable,
+  kIoNameEmpty,
+  kIoNameMissing,
+  kIoDuplicateName,
 };
 
 // Text for a code, e.g. "CRC mismatch: blob is corrupted". Never null.

@@ -7,7 +7,7 @@ set(FLIPNET_TEST_DEFINITIONS
   FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
 
 add_subdirectory(runtime)
-foreach(dir checkpoint export golden tools models sim dbc can hil)
+foreach(dir checkpoint export golden tools models sim dbc can hil plant control ecu)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,9 +1,12 @@
-// CLOCK_MONOTONIC in nanoseconds: the one clock for step timing (never jumps with wall time).
+// CLOCK_MONOTONIC in nanoseconds: the one clock for step timing and the control loop (never
+// jumps with wall time). clock_gettime on it is a vDSO call: no syscall, no lock.
 #pragma once
 
 #include <time.h>
 
 #include <cstdint>
+
+#include "runtime/control/can_transport.h"
 
 namespace flipnet::linux_port {
 
@@ -12,5 +15,10 @@ inline int64_t monotonic_ns() {
   clock_gettime(CLOCK_MONOTONIC, &now);
   return int64_t{now.tv_sec} * 1000000000 + now.tv_nsec;
 }
+
+class MonotonicClock final : public control::Clock {
+ public:
+  int64_t now_ns() override { return monotonic_ns(); }
+};
 
 }  // namespace flipnet::linux_port

@@ -1,5 +1,7 @@
 #include "runtime/can/io_binding.h"
 
+#include <cstring>
+
 #include "runtime/can/can_frame.h"
 
 namespace flipnet::can {
@@ -16,8 +18,7 @@ bool all_zero(const void* data, size_t size) {
 }
 
 Status check_message(const blob::MessageRecord& m, uint32_t i) {
-  if (m.extended > 1 || m.fd > 1 || m.direction > 1 || m.reserved1 != 0 ||
-      !all_zero(m.reserved0, sizeof m.reserved0))
+  if (m.extended > 1 || m.fd > 1 || m.direction > 1 || !all_zero(m.reserved0, sizeof m.reserved0))
     return Status::Error(ErrorCode::kUnknownEnumValue, "I/O message flags", i);
   if (m.id > (m.extended ? kMaxExtendedId : kMaxStandardId))
     return Status::Error(ErrorCode::kBadCanId, "I/O message", i);
@@ -52,8 +53,7 @@ Status check_signal(const blob::SignalRecord& s, uint32_t i, uint32_t message_co
                     const blob::MessageRecord* messages) {
   if (s.message_index >= message_count)
     return Status::Error(ErrorCode::kIoIndexOutOfRange, "I/O signal message index", i);
-  if (!all_zero(s.reserved, sizeof s.reserved))
-    return Status::Error(ErrorCode::kUnknownEnumValue, "I/O signal reserved", i);
+  if (s.reserved != 0) return Status::Error(ErrorCode::kUnknownEnumValue, "I/O signal reserved", i);
   const blob::MessageRecord& m = messages[s.message_index];
   const Status layout = validate_signal_layout(s.layout, m.length);
   if (!layout.ok()) return Status::Error(layout.code, "I/O signal", i);
@@ -107,6 +107,51 @@ Status check_model_indices(const IoBinding& b, const Model& model) {
   return Status::Ok();  // counts add up and nothing repeats, so every index is bound
 }
 
+bool is_name_char(char c) {
+  const auto u = static_cast<uint8_t>(c);
+  return u >= blob::kFirstNameChar && u <= blob::kLastNameChar;
+}
+
+// One record's name. Offset 0 is "no name": required without a table, refused with one.
+Status check_name(const char* table, uint32_t table_bytes, uint32_t offset, const char* where,
+                  uint32_t i) {
+  if (table_bytes == 0) {
+    if (offset != 0) return Status::Error(ErrorCode::kIoNameOutOfBounds, where, i);
+    return Status::Ok();
+  }
+  if (offset == 0) return Status::Error(ErrorCode::kIoNameMissing, where, i);
+  if (offset >= table_bytes) return Status::Error(ErrorCode::kIoNameOutOfBounds, where, i);
+  if (table[offset] == '\0') return Status::Error(ErrorCode::kIoNameEmpty, where, i);
+  for (uint32_t k = offset; k < table_bytes; ++k) {
+    if (table[k] == '\0') return Status::Ok();
+    if (!is_name_char(table[k])) return Status::Error(ErrorCode::kIoNameNotPrintable, where, i);
+  }
+  return Status::Error(ErrorCode::kIoNameUnterminated, where, i);
+}
+
+// Every name lies in the table and ends there; message names are unique, so a name given on a
+// command line finds one message.
+Status check_names(const IoBinding& b, const char* table, uint32_t table_bytes) {
+  if (table_bytes > 0 && table[0] != '\0')
+    return Status::Error(ErrorCode::kUnknownEnumValue, "I/O name table first byte");
+  for (uint32_t i = 0; i < b.message_count; ++i) {
+    FLIPNET_RETURN_IF_ERROR(
+        check_name(table, table_bytes, b.messages[i].name_offset, "I/O message name", i));
+  }
+  for (uint32_t i = 0; i < b.signal_count; ++i) {
+    FLIPNET_RETURN_IF_ERROR(
+        check_name(table, table_bytes, b.signals[i].name_offset, "I/O signal name", i));
+  }
+  if (table_bytes == 0) return Status::Ok();
+  for (uint32_t i = 0; i < b.message_count; ++i) {
+    for (uint32_t j = 0; j < i; ++j) {
+      if (std::strcmp(table + b.messages[i].name_offset, table + b.messages[j].name_offset) == 0)
+        return Status::Error(ErrorCode::kIoDuplicateName, "I/O message name", i);
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 uint32_t IoBinding::find_message(uint32_t id, bool extended) const {
@@ -115,6 +160,38 @@ uint32_t IoBinding::find_message(uint32_t id, bool extended) const {
     if (messages[m].id == id && messages[m].extended == ext) return m;
   }
   return kNoMessage;
+}
+
+const char* IoBinding::message_name(uint32_t message) const {
+  if (names == nullptr || message >= message_count) return "";
+  return names + messages[message].name_offset;
+}
+
+const char* IoBinding::signal_name(uint32_t signal) const {
+  if (names == nullptr || signal >= signal_count) return "";
+  return names + signals[signal].name_offset;
+}
+
+uint32_t IoBinding::find_message_by_name(const char* name) const {
+  if (names == nullptr || name == nullptr || name[0] == '\0') return kNoMessage;
+  for (uint32_t m = 0; m < message_count; ++m) {
+    if (std::strcmp(names + messages[m].name_offset, name) == 0) return m;
+  }
+  return kNoMessage;
+}
+
+uint32_t IoBinding::slot_signal(uint32_t slot) const {
+  for (uint32_t s = 0; s < signal_count; ++s) {
+    if (is_receive(signals[s].message_index) && signals[s].model_index == slot) return s;
+  }
+  return kNoSignal;
+}
+
+uint32_t IoBinding::action_signal(uint32_t action) const {
+  for (uint32_t s = 0; s < signal_count; ++s) {
+    if (!is_receive(signals[s].message_index) && signals[s].model_index == action) return s;
+  }
+  return kNoSignal;
 }
 
 Status prepare_io_binding(const BlobView& view, const Model& model, IoBinding* out) {
@@ -133,15 +210,18 @@ Status prepare_io_binding(const BlobView& view, const Model& model, IoBinding* o
     return Status::Error(ErrorCode::kBadDimension, "I/O message count", h.message_count);
   if (h.signal_count == 0 || h.signal_count > blob::kMaxIoSignals)
     return Status::Error(ErrorCode::kBadDimension, "I/O signal count", h.signal_count);
-  const uint64_t expected = sizeof(blob::IoHeader) +
-                            uint64_t{h.message_count} * sizeof(blob::MessageRecord) +
-                            uint64_t{h.signal_count} * sizeof(blob::SignalRecord);
-  if (expected != io.size) return Status::Error(ErrorCode::kSizeMismatch, "I/O section");
+  // Records, then the name table: the section holds exactly these, nothing after them.
+  const uint64_t records = sizeof(blob::IoHeader) +
+                           uint64_t{h.message_count} * sizeof(blob::MessageRecord) +
+                           uint64_t{h.signal_count} * sizeof(blob::SignalRecord);
+  if (records + h.name_table_bytes != io.size)
+    return Status::Error(ErrorCode::kSizeMismatch, "I/O section");
   b.message_count = h.message_count;
   b.signal_count = h.signal_count;
   b.messages = reinterpret_cast<const blob::MessageRecord*>(io.data + sizeof(blob::IoHeader));
   b.signals = reinterpret_cast<const blob::SignalRecord*>(
       io.data + sizeof(blob::IoHeader) + h.message_count * sizeof(blob::MessageRecord));
+  const char* table = reinterpret_cast<const char*>(io.data + records);
 
   for (uint32_t i = 0; i < b.message_count; ++i) {
     FLIPNET_RETURN_IF_ERROR(check_message(b.messages[i], i));
@@ -155,6 +235,8 @@ Status prepare_io_binding(const BlobView& view, const Model& model, IoBinding* o
   }
   FLIPNET_RETURN_IF_ERROR(check_grouping(b));
   FLIPNET_RETURN_IF_ERROR(check_model_indices(b, model));
+  FLIPNET_RETURN_IF_ERROR(check_names(b, table, h.name_table_bytes));
+  if (h.name_table_bytes > 0) b.names = table;
   *out = b;
   return Status::Ok();
 }

@@ -31,8 +31,10 @@ add_executable(test_can_binding
   test_main.cc
   can_binding_fixture.cc
   test_can_binding_allocates_nothing.cc
+  test_can_binding_carries_dbc_names.cc
   test_can_binding_encodes_action_frames.cc
   test_can_binding_export_rules.cc
+  test_can_binding_names_are_validated.cc
   test_can_binding_receives_golden_frames.cc
   test_can_binding_records_are_validated.cc
 )
@@ -152,7 +154,7 @@ export_cli("bind_can_signals" EXPECT "wrote bound.flip: mlp"
        --e2e WheelSpeeds:0x1234 --e2e SteerRequest:321:2 --rx-timeout-ms ExampleMessage:250
   NEEDS cli_checkpoints FIXTURE cli_bound_blob)
 export_cli("inspect_shows_the_binding"
-  EXPECT "CAN binding \\(4 messages, 5 signals\\):\n  message 0  id 0x120 standard CAN  rx  8 bytes  cycle 10 ms  timeout 30 ms  E2E P05 DataID 0x1234 header byte 0 max delta 1\n    obs\\[2\\]  24\\|16@1\\+ integer  \\(1,0\\) \\[0\\|65535\\]\n  message 1  id 0x1F0 standard CAN  rx  8 bytes  cycle 100 ms  timeout 250 ms  no E2E\n    obs\\[0\\]  0\\|12@0- integer  \\(0.01,250\\).*message 3  id 0x413 standard CAN  tx  8 bytes  cycle 20 ms  E2E P05 DataID 0x0141 header byte 0 max delta 2\n    act\\[1\\]  24\\|16@1- integer.*IO +offset"
+  EXPECT "CAN binding \\(4 messages, 5 signals\\):\n  message 0  WheelSpeeds  id 0x120 standard CAN  rx  8 bytes  cycle 10 ms  timeout 30 ms  E2E P05 DataID 0x1234 header byte 0 max delta 1\n    obs\\[2\\]  WheelRaw  24\\|16@1\\+ integer  \\(1,0\\) \\[0\\|65535\\]\n  message 1  ExampleMessage  id 0x1F0 standard CAN  rx  8 bytes  cycle 100 ms  timeout 250 ms  no E2E\n    obs\\[0\\]  Temperature  0\\|12@0- integer  \\(0.01,250\\).*message 3  SteerRequest  id 0x413 standard CAN  tx  8 bytes  cycle 20 ms  E2E P05 DataID 0x0141 header byte 0 max delta 2\n    act\\[1\\]  Steer  24\\|16@1- integer.*IO +offset"
   ARGS --inspect bound.flip NEEDS cli_bound_blob)
 export_cli_error("bind_obs_count_differs_from_obs_dim" EXPECT "--obs names 2 signals but the model has obs_dim 3"
   ARGS mlp.safetensors -o x.flip ${bind} --obs Temperature,WheelRaw ${good_act} NEEDS cli_checkpoints)

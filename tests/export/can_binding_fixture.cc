@@ -49,4 +49,13 @@ void OpenedBinding::reseal() {
   std::memcpy(data + blob::kCrcFieldOffset, &crc, 4);
 }
 
+Status prepare_changed_binding(const std::function<void(uint8_t* io)>& change) {
+  OpenedBinding opened;
+  REQUIRE(opened.open(export_bound_mlp(binding_options())).ok());
+  change(opened.io_bytes());
+  opened.reseal();
+  return opened.open(
+      std::vector<uint8_t>(opened.bytes->data(), opened.bytes->data() + opened.bytes->size()));
+}
+
 }  // namespace flipnet::tools::testing

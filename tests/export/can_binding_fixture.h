@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,11 @@ constexpr size_t io_message(uint32_t i) {
 constexpr size_t io_signal(uint32_t i) {
   return kIoMessageOffset + 4 * 40 + 56 * i;
 }
+// The name table, after the 5 SignalRecords: a NUL, then WheelSpeeds (offset 1), ExampleMessage
+// (13), TorqueRequest (28), SteerRequest (42), WheelRaw (55), Temperature (64), AverageRadius
+// (76), Torque (90), Steer (97), each NUL-terminated: 103 bytes.
+constexpr size_t kIoNameTableOffset = io_signal(5);
+constexpr uint32_t kIoNameTableBytes = 103;
 
 struct OpenedBinding {
   std::unique_ptr<AlignedBytes> bytes;
@@ -49,5 +55,9 @@ struct OpenedBinding {
   // Recomputes the blob's CRC after a change.
   void reseal();
 };
+
+// The status of prepare_io_binding on the default bound blob after `change` edited its kIo
+// section in place and the CRC was re-sealed, so the check behind the CRC is what fires.
+Status prepare_changed_binding(const std::function<void(uint8_t* io)>& change);
 
 }  // namespace flipnet::tools::testing

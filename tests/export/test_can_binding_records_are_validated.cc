@@ -24,12 +24,7 @@ void put(uint8_t* at, T value) {
 }
 
 Status corrupted(const std::function<void(uint8_t* io)>& change) {
-  testing::OpenedBinding opened;
-  REQUIRE(opened.open(testing::export_bound_mlp(testing::binding_options())).ok());
-  change(opened.io_bytes());
-  opened.reseal();
-  return opened.open(
-      std::vector<uint8_t>(opened.bytes->data(), opened.bytes->data() + opened.bytes->size()));
+  return testing::prepare_changed_binding(change);
 }
 
 void check_refused(const Status& s, ErrorCode code, uint32_t index) {

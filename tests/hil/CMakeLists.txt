@@ -93,3 +93,62 @@ if(TARGET flipnet-export AND TARGET make_test_checkpoint)
   set_tests_properties(hil.exported_can_binding_against_can_utils_and_python_can
     PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# flipnet-ecu on the bus (docs/ecu.md, "HIL tests"): the real binary and the shipped lane-keeping
+# FlipNet against a python-can peer (ecu_hil.py), one boot per scenario. RUN_SERIAL: they
+# measure time, so they do not share the two cores with other tests.
+if(TARGET flipnet-ecu AND TARGET flipnet-replay)
+  set(ecu_hil_args
+    --ecu $<TARGET_FILE:flipnet-ecu> --replay $<TARGET_FILE:flipnet-replay>
+    --model ${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet.flip
+    --observations ${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet-observations.csv)
+  set(ecu_hil_tests
+    open_loop:ecu_open_loop_actions_equal_replay_step_for_step
+    silence:ecu_sensor_silence_gives_the_safe_action_then_run_again
+    e2e:ecu_corrupted_and_repeated_e2e_frames_are_ignored_and_counted
+    flood:ecu_cangen_flood_on_other_ids_leaves_the_period_intact
+    link:ecu_interface_down_and_up_degrades_then_recovers
+    sigterm:ecu_sigterm_leaves_the_safe_action_last_on_the_bus)
+  foreach(entry ${ecu_hil_tests})
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 scenario)
+    list(GET parts 1 name)
+    add_test(NAME hil.${name}
+      COMMAND ${can_bench} --timeout 150 -- /usr/bin/python3
+        ${CMAKE_CURRENT_SOURCE_DIR}/ecu_hil.py ${scenario} ${ecu_hil_args}
+        --work ${CMAKE_CURRENT_BINARY_DIR}/ecu/${scenario})
+    set_tests_properties(hil.${name} PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 170
+      RUN_SERIAL TRUE)
+  endforeach()
+endif()
+
+# Closed loop (docs/ecu.md, "HIL tests"): flipnet-plant as its own process on the bus, driven
+# through flipnet-ecu by the shipped models, against flipnet-sim's in-process figures for the
+# same seeds (ecu_closed_loop.py): triggered lock step for both tasks and both networks, and a
+# 10 ms periodic loop.
+if(TARGET flipnet-ecu AND TARGET flipnet-plant AND TARGET flipnet-sim)
+  set(closed_loop_args
+    --ecu $<TARGET_FILE:flipnet-ecu> --plant $<TARGET_FILE:flipnet-plant>
+    --sim $<TARGET_FILE:flipnet-sim> --root ${PROJECT_SOURCE_DIR})
+  set(closed_loop_tests
+    lane-keeping:flipnet:triggered:10
+    double-integrator:flipnet:triggered:10
+    lane-keeping:mlp:triggered:5
+    double-integrator:mlp:triggered:5
+    lane-keeping:flipnet:periodic:3)
+  foreach(entry ${closed_loop_tests})
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 task)
+    list(GET parts 1 net)
+    list(GET parts 2 mode)
+    list(GET parts 3 runs)
+    string(REPLACE "-" "_" task_name ${task})
+    set(name hil.ecu_closed_loop_${task_name}_${net}_${mode}_matches_flipnet_sim)
+    add_test(NAME ${name}
+      COMMAND ${can_bench} --timeout 280 -- /usr/bin/python3
+        ${CMAKE_CURRENT_SOURCE_DIR}/ecu_closed_loop.py ${task} --net ${net} --mode ${mode}
+        --runs ${runs} ${closed_loop_args} --work ${CMAKE_CURRENT_BINARY_DIR}/closed_loop)
+    set_tests_properties(${name} PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300
+      RUN_SERIAL TRUE)
+  endforeach()
+endif()

@@ -17,49 +17,11 @@ import time
 
 import can
 
+from e2e_frames import e2e_p05_protect, put_intel, put_motorola, raw_of, self_check
+
 BRAKE_ID, BRAKE_DATA_ID = 0x100, 0x1234
 CHASSIS_ID = 0x18FEF1E5
 TX_IDS = {(0x200, False), (0x1ABCDE01, True)}
-
-
-def crc16_ccitt_false(data):
-    crc = 0xFFFF
-    for byte in data:
-        crc ^= byte << 8
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) if crc & 0x8000 else (crc << 1)
-            crc &= 0xFFFF
-    return crc
-
-
-def e2e_p05_protect(payload, counter, data_id):
-    """Header at byte 0: CRC low, CRC high, counter; CRC over bytes 2.. then DataID low, high."""
-    payload[2] = counter
-    crc = crc16_ccitt_false(bytes(payload[2:]) + bytes([data_id & 0xFF, data_id >> 8]))
-    payload[0], payload[1] = crc & 0xFF, crc >> 8
-
-
-def raw_of(phys, factor, offset, length, signed):
-    raw = round((phys - offset) / factor)
-    low, high = (-(1 << (length - 1)), (1 << (length - 1)) - 1) if signed else (0, (1 << length) - 1)
-    assert low <= raw <= high, (phys, raw)
-    return raw
-
-
-def put_intel(payload, start, length, raw):
-    raw &= (1 << length) - 1
-    for i in range(length):  # signal bit i at absolute bit start + i
-        if raw >> i & 1:
-            payload[(start + i) // 8] |= 1 << ((start + i) % 8)
-
-
-def put_motorola(payload, start, length, raw):
-    raw &= (1 << length) - 1
-    bit = start  # the MSB; walk towards the LSB
-    for i in range(length - 1, -1, -1):
-        if raw >> i & 1:
-            payload[bit // 8] |= 1 << (bit % 8)
-        bit = bit - 1 if bit % 8 else bit + 15
 
 
 def brake_frame(counter, pressure, corrupt=False, data_id=BRAKE_DATA_ID):
@@ -91,14 +53,6 @@ def log_line(iface, msg):
         flags = (1 if msg.bitrate_switch else 0) | (2 if msg.error_state_indicator else 0)
         return "(%.6f) %s %s##%X%s" % (msg.timestamp, iface, ident, flags, data)
     return "(%.6f) %s %s#%s" % (msg.timestamp, iface, ident, data)
-
-
-def self_check():
-    # CRC-16/CCITT-FALSE check value and the note's DataID 0x1234 vector (counter 1).
-    assert crc16_ccitt_false(b"123456789") == 0x29B1
-    p = bytearray([0, 0, 0, 0x11, 0x22, 0x33, 0x44, 0x55])
-    e2e_p05_protect(p, 1, 0x1234)
-    assert bytes(p) == bytes.fromhex("F24F011122334455"), p.hex()
 
 
 def main(argv):

@@ -164,7 +164,7 @@ IoPlan plan_can_binding(const DbcDatabase& db, const CanBindingFlags& flags, uin
     for (const BoundSignal* b : all) {  // obs then act, each in model index order
       if (b->message != m) continue;
       plan.signals.push_back(signal_record(db, *b, index));
-      plan.signal_names.push_back(m->name + "." + b->signal->name);
+      plan.signal_names.push_back(b->signal->name);
     }
     r.signal_count = static_cast<uint32_t>(plan.signals.size()) - r.first_signal;
     plan.messages.push_back(r);

@@ -1,6 +1,6 @@
-// --inspect's view of a CAN binding: each message (id, frame kind, direction, length, cycle and
-// timeout, E2E) and each signal (layout and model index), as the runtime's prepared IoBinding
-// reads them from the blob.
+// --inspect's view of a CAN binding: each message (DBC name, id, frame kind, direction, length,
+// cycle and timeout, E2E) and each signal (model index, DBC name, layout), as the runtime's
+// prepared IoBinding reads them from the blob.
 #pragma once
 
 #include <ostream>

@@ -1,0 +1,36 @@
+#include "ports/linux/stop_signal.h"
+
+#include <signal.h>
+
+namespace flipnet::linux_port {
+namespace {
+
+volatile sig_atomic_t g_stop_signal = 0;
+volatile sig_atomic_t g_stop = 0;
+
+void on_stop_signal(int signal_number) {
+  g_stop_signal = signal_number;
+  g_stop = 1;
+}
+
+}  // namespace
+
+bool install_stop_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: interrupted waits return EINTR
+  return sigaction(SIGINT, &action, nullptr) == 0 && sigaction(SIGTERM, &action, nullptr) == 0;
+}
+
+bool stop_requested() {
+  return g_stop != 0;
+}
+int stop_signal_number() {
+  return static_cast<int>(g_stop_signal);
+}
+void request_stop() {
+  g_stop = 1;
+}
+
+}  // namespace flipnet::linux_port

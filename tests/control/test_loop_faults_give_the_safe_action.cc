@@ -1,0 +1,211 @@
+// Every fault the loop watches puts out the safe action and DEGRADED, and the loop comes back to
+// RUN only after recover_cycles good cycles (and, after an input fault, a refilled window).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "tests/control/loop_bench.h"
+
+namespace flipnet::control::testing {
+namespace {
+
+// Runs good cycles (fresh sensors) from *t until the loop is in RUN; returns the cycles taken.
+int run_until_run(LoopBench& bench, int64_t* t, int limit = 100) {
+  for (int k = 1; k <= limit; ++k) {
+    *t += 10 * kMs;
+    bench.queue_sensors(0.1, 0.5, *t - kMs);
+    bench.cycle(*t);
+    if (bench.loop->state() == EcuState::kRun) return k;
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("sensor silence: stale after the message timeout, safe action, RUN again after refill",
+          "[loop][faults]") {
+  LoopBench bench;
+  LoopConfig config = bench.default_config();
+  config.safe_action.kind = SafeActionKind::kFixed;
+  config.safe_action.count = 1;
+  config.safe_action.values[0] = 0.25f;
+  REQUIRE(bench.start(config).ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) == 16);
+  // The lateral message times out after 3 x 10 ms (GenMsgCycleTime), the heading after 60 ms.
+  const int64_t last_frame = t - kMs;
+  int64_t degraded_at = 0;
+  for (int k = 0; k < 10 && degraded_at == 0; ++k) {
+    t += 10 * kMs;
+    const auto frames = bench.cycle(t);
+    if (bench.loop->state() == EcuState::kDegraded) {
+      degraded_at = t;
+      CHECK(bench.steer_in(frames) == Approx(0.25).margin(1e-9));
+    } else {
+      CHECK(bench.steer_in(frames) != Approx(0.25).margin(1e-9));
+    }
+  }
+  REQUIRE(degraded_at != 0);
+  CHECK(degraded_at - last_frame > 30 * kMs);
+  CHECK(degraded_at - last_frame <= 30 * kMs + 10 * kMs);  // within the timeout plus one period
+  CHECK(bench.loop->statistics().policy_resets == 1);
+  // Back: the window refills (16 cycles), which also covers recover_cycles (5).
+  const int back = run_until_run(bench, &t);
+  CHECK(back == 16);
+  CHECK(bench.loop->statistics().cycles ==
+        bench.loop->statistics().policy_cycles + bench.loop->statistics().safe_cycles);
+}
+
+TEST_CASE("a stale limit given at start (flipnet-ecu --stale-ms) replaces the blob's timeouts",
+          "[loop][faults]") {
+  LoopBench bench;
+  LoopConfig config = bench.default_config();
+  config.stale_ns = 100 * kMs;
+  REQUIRE(bench.start(config).ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  const int64_t last_frame = t - kMs;
+  while (bench.loop->state() == EcuState::kRun) {
+    t += 10 * kMs;
+    bench.cycle(t);
+  }
+  CHECK(t - last_frame > 100 * kMs);
+  CHECK(t - last_frame <= 110 * kMs);
+}
+
+TEST_CASE("one stale message among fresh ones is a fault too", "[loop][faults]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  for (int k = 0; k < 10; ++k) {  // the lateral keeps coming, the heading (60 ms timeout) stops
+    t += 10 * kMs;
+    bench.queue_lateral(0.1, t - kMs);
+    bench.cycle(t);
+  }
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+}
+
+TEST_CASE("corrupted E2E frames are ignored and counted; a streak of them is a fault",
+          "[loop][faults][e2e]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  // Two corrupted lateral frames in a row (limit 3): ignored, the old value is still fresh.
+  for (int k = 0; k < 2; ++k) {
+    t += 10 * kMs;
+    bench.queue_lateral(1.5, t - kMs, true);
+    bench.queue_heading(0.5f, t - kMs);
+    bench.cycle(t);
+    CHECK(bench.loop->state() == EcuState::kRun);
+    CHECK(bench.loop->slots().values()[0] == Approx(0.1).margin(0.0005));
+  }
+  t += 10 * kMs;
+  bench.queue_sensors(0.1, 0.5, t - kMs);  // a good one resets the streak
+  bench.cycle(t);
+  CHECK(bench.loop->state() == EcuState::kRun);
+  for (int k = 0; k < 3; ++k) {
+    t += 10 * kMs;
+    bench.queue_lateral(0.1, t - kMs, true);
+    bench.queue_heading(0.5f, t - kMs);
+    bench.cycle(t);
+  }
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  CHECK(bench.loop->statistics().e2e_rejections == 5);
+  CHECK(bench.loop->statistics().e2e_fault_cycles == 1);
+}
+
+TEST_CASE("an input outside its signal's range, or not finite, is invalid", "[loop][faults]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  t += 10 * kMs;
+  bench.queue_sensors(2.5, 0.5, t - kMs);  // [-2, 2] m in the DBC; the 16 raw bits hold 16 m
+  bench.cycle(t);
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  CHECK(bench.loop->statistics().invalid_input_cycles == 1);
+  REQUIRE(run_until_run(bench, &t) > 0);
+  t += 10 * kMs;
+  bench.queue_lateral(0.1, t - kMs);
+  bench.queue_heading(std::numeric_limits<float>::quiet_NaN(), t - kMs);
+  const auto frames = bench.cycle(t);
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  CHECK(bench.steer_in(frames) == 0.0);
+  CHECK(bench.loop->statistics().invalid_input_cycles == 2);
+}
+
+TEST_CASE("bus-off and a link down are faults; RUN after recover_cycles good cycles",
+          "[loop][faults]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  bench.bus.health_.bus_state = 3;
+  t += 10 * kMs;
+  bench.queue_sensors(0.1, 0.5, t - kMs);
+  bench.cycle(t);
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  bench.bus.health_.bus_state = 0;
+  // The window was kept (no input fault): recover_cycles = 5 good cycles.
+  CHECK(run_until_run(bench, &t) == 5);
+  bench.bus.health_.link_up = false;
+  t += 10 * kMs;
+  bench.queue_sensors(0.1, 0.5, t - kMs);
+  bench.cycle(t);
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  bench.bus.health_.link_up = true;
+  CHECK(run_until_run(bench, &t) == 5);
+  CHECK(bench.loop->statistics().bus_off_cycles == 1);
+  CHECK(bench.loop->statistics().link_down_cycles == 1);
+  CHECK(bench.loop->statistics().policy_resets == 0);
+}
+
+TEST_CASE("hold repeats the last policy action; zero before there is one", "[loop][safe]") {
+  LoopBench bench;
+  LoopConfig config = bench.default_config();
+  config.safe_action.kind = SafeActionKind::kHold;
+  REQUIRE(bench.start(config).ok());
+  int64_t t = 10 * kMs;
+  bench.queue_sensors(0.3, 1.0, t - kMs);
+  CHECK(bench.steer_in(bench.cycle(t)) == 0.0);  // WARMUP, nothing to hold yet
+  REQUIRE(run_until_run(bench, &t) > 0);
+  t += 10 * kMs;
+  bench.queue_sensors(0.3, 1.0, t - kMs);
+  const double last = bench.steer_in(bench.cycle(t));
+  REQUIRE(last != 0.0);
+  bench.bus.health_.bus_state = 3;
+  t += 10 * kMs;
+  bench.queue_sensors(-0.3, -1.0, t - kMs);
+  CHECK(bench.steer_in(bench.cycle(t)) == last);
+}
+
+TEST_CASE("shutdown sends the status, then the safe action, last", "[loop][safe]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  int64_t t = 0;
+  REQUIRE(run_until_run(bench, &t) > 0);
+  const size_t before = bench.bus.sent.size();
+  bench.loop->send_final_safe_action();
+  REQUIRE(bench.bus.sent.size() == before + 2);
+  CHECK(bench.bus.sent[before].id == 0x700);
+  CHECK(bench.steer_of(bench.bus.sent.back()) == 0.0);
+}
+
+TEST_CASE("dropped sends are counted and do not stop the loop", "[loop][faults]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  bench.bus.drop_sends = true;
+  int64_t t = 0;
+  for (int k = 0; k < 5; ++k) {
+    t += 10 * kMs;
+    bench.queue_sensors(0.1, 0.5, t - kMs);
+    bench.cycle(t);
+  }
+  CHECK(bench.loop->statistics().frames_dropped == 10);
+  CHECK(bench.loop->statistics().frames_sent == 0);
+  CHECK(bench.loop->statistics().cycles == 5);
+}
+
+}  // namespace flipnet::control::testing

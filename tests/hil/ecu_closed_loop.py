@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""Closed loop on the vcan bench: flipnet-sim's plant as its own process on the bus
+(flipnet-plant), driven through flipnet-ecu by a shipped model, against flipnet-sim's in-process
+figures for the same seeds (run inside scripts/can-bench.sh).
+
+  ecu_closed_loop.py TASK --ecu ECU --plant PLANT --sim SIM --root REPO --work DIR
+                     [--net flipnet|mlp] [--mode triggered|periodic] [--runs R] [--noise SPEC]
+
+Both sides take their binding from models/manifest.json, so the plant speaks exactly what the
+blob was exported for. Checks: the plant's per-run cost and action fluctuation equal
+flipnet-sim's within MARGIN (the difference is the signals' quantization, plus in periodic mode
+the sample-and-hold of a real period); every run is stable and ends near its target; the ECU
+stayed in RUN throughout each run (no safe action inside a run) and missed no deadline.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+from ecu_hil import Ecu, check, failures
+
+SENSORS = {"lane-keeping": "LK_Sensors", "double-integrator": "DI_Sensors"}
+# The state the run must end near: |e_y| (m) for lane keeping, |p| (m) for the double integrator,
+# after 200 steps from a start of up to 1 m and 2 m away.
+TARGET = {"lane-keeping": ("lateral_offset_m", 0.15), "double-integrator": ("position_m", 0.15)}
+# Relative, per run. Triggered: only quantization separates the two (measured worst 0.11%).
+# Periodic: a plant answer later than one period makes the ECU hold an observation for a cycle
+# (measured worst 2.1% over 5 runs).
+MARGIN = {"triggered": 0.01, "periodic": 0.05}
+
+
+def binding_args(root, task, net):
+    for entry in json.load(open(os.path.join(root, "models", "manifest.json"))):
+        if entry["task"] == task and entry["net"] == net:
+            args = entry["export_args"]
+            keep = []
+            for i, a in enumerate(args):
+                if a in ("--dbc", "--obs", "--act", "--e2e"):
+                    value = args[i + 1]
+                    keep += [a, os.path.join(root, value) if a == "--dbc" else value]
+            return keep
+    raise SystemExit("no manifest entry for %s/%s" % (task, net))
+
+
+def per_run(report):
+    return [(r["seed"], r["cost"], r["action_fluctuation"]) for r in report["model"]["runs"]]
+
+
+def final_state(csv_path, column):
+    with open(csv_path) as f:
+        header = f.readline().strip().split(",")
+        rows = [line.strip().split(",") for line in f if line.strip()]
+    index = header.index(column)
+    values = [abs(float(r[index])) for r in rows]
+    return values[-1], max(values)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("task", choices=sorted(SENSORS))
+    parser.add_argument("--ecu", required=True)
+    parser.add_argument("--plant", required=True)
+    parser.add_argument("--sim", required=True)
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--net", default="flipnet")
+    parser.add_argument("--mode", default="triggered", choices=sorted(MARGIN))
+    parser.add_argument("--runs", type=int, default=10)
+    parser.add_argument("--noise", default="uniform:0.1")
+    parser.add_argument("--iface", default=os.environ.get("CAN_BENCH_FD_IF", "vcan0"))
+    args = parser.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    model = os.path.join(args.root, "models", args.task, args.net + ".flip")
+    name = "%s_%s_%s" % (args.task, args.net, args.mode)
+    if args.mode == "triggered":
+        # The period is the trigger timeout: long enough never to cut into a lock-step exchange,
+        # and what makes the ECU go DEGRADED between runs.
+        timing = ["--trigger", SENSORS[args.task], "--period-us", "200000"]
+    else:
+        timing = ["--period-us", "10000", "--deadline-us", "10000", "--stale-ms", "50",
+                  "--rt-priority", "80"]
+    ecu_args = argparse.Namespace(ecu=args.ecu, model=model, iface=args.iface, work=args.work)
+    ecu = Ecu(ecu_args, name + "_ecu", timing)
+    plant_json = os.path.join(args.work, name + "_plant.json")
+    plant_csv = os.path.join(args.work, name + "_plant.csv")
+    plant = [args.plant, "--plant", args.task, "--can", args.iface, "--status", "FLIPNET_Status",
+             "--noise", args.noise, "--seed", "1", "--runs", str(args.runs), "--json", plant_json,
+             "--csv", plant_csv, "--force"] + binding_args(args.root, args.task, args.net)
+    print("+ " + " ".join(plant), flush=True)
+    plant_run = subprocess.run(plant, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               timeout=600)
+    print(plant_run.stdout, end="", flush=True)
+    code, ecu_summary = ecu.stop()
+    check(plant_run.returncode == 0, "flipnet-plant exit status %d" % plant_run.returncode)
+    check(code == 0 and ecu_summary is not None, "flipnet-ecu exit status %s" % code)
+    if plant_run.returncode != 0 or ecu_summary is None:
+        return 1
+
+    sim_json = os.path.join(args.work, name + "_sim.json")
+    subprocess.run([args.sim, "--model", model, "--plant", args.task, "--noise", args.noise,
+                    "--seed", "1", "--runs", str(args.runs), "--json", sim_json, "--force",
+                    "--quiet"], check=True)
+    hil = json.load(open(plant_json))
+    sim = json.load(open(sim_json))
+    margin = MARGIN[args.mode]
+    worst_cost = worst_af = 0.0
+    for (seed, cost, af), (sim_seed, sim_cost, sim_af) in zip(per_run(hil), per_run(sim)):
+        assert seed == sim_seed
+        worst_cost = max(worst_cost, abs(cost / sim_cost - 1))
+        worst_af = max(worst_af, abs(af / sim_af - 1))
+    print("%s over %d runs: cost %.5f on the bus, %.5f in process; action fluctuation %.5f, %.5f"
+          % (name, args.runs, hil["cost"], sim["cost"], hil["action_fluctuation"],
+             sim["action_fluctuation"]), flush=True)
+    check(worst_cost <= margin, "per-run cost within %.1f%% of flipnet-sim's (worst %.3f%%)"
+          % (100 * margin, 100 * worst_cost))
+    check(worst_af <= margin, "per-run action fluctuation within %.1f%% of flipnet-sim's "
+          "(worst %.3f%%)" % (100 * margin, 100 * worst_af))
+    column, limit = TARGET[args.task]
+    last, peak = final_state(plant_csv, column)
+    check(last <= limit, "run 1 ends at |%s| = %.4f (<= %.2f), largest %.3f" % (column, last, limit,
+                                                                              peak))
+    check(hil["bus"]["non_run_cycles"] == 0, "no safe action inside a run (non-RUN cycles %d)"
+          % hil["bus"]["non_run_cycles"])
+    check(ecu_summary["deadline_misses"] == 0, "the ECU missed no deadline (%d)"
+          % ecu_summary["deadline_misses"])
+    print("ECU: %d cycles, %d with the policy's action, compute p50 %.0f us p99 %.0f us"
+          % (ecu_summary["cycles"], ecu_summary["policy_cycles"], ecu_summary["compute"]["p50_us"],
+             ecu_summary["compute"]["p99_us"]), flush=True)
+    print("%s: %s" % (name, "PASS" if not failures else "FAIL (%d)" % len(failures)), flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

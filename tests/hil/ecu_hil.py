@@ -1,0 +1,498 @@
+#!/usr/bin/python3
+"""HIL scenarios of flipnet-ecu on a real kernel CAN stack (run inside scripts/can-bench.sh).
+
+  ecu_hil.py SCENARIO --ecu FLIPNET_ECU --model LANE_KEEPING_BLOB --work DIR [--replay REPLAY]
+             [--observations CSV] [--iface vcan0]
+
+The peer is python-can and knows models/lane-keeping/lane-keeping.dbc on its own terms (the
+layout below, E2E Profile 05 from e2e_frames.py); the ECU is the real binary, started here as a
+subprocess. Scenarios (each one CTest entry, docs/ecu.md "HIL tests"):
+  open_loop  the recorded stream frame by frame (lock-step, --trigger): decoded actions equal
+             flipnet-replay's on the same quantized stream, step for step; WARMUP sends the safe
+             action until the window is full; every action frame passes the peer's E2E check
+  silence    sensors stop: the safe action within stale-ms plus one period, RUN again after
+  e2e        corrupted and repeated frames are ignored and counted, RUN throughout
+  flood      cangen at full rate on other ids: no skipped period, no miss, RUN throughout
+  link       the interface down and up: DEGRADED while down, RUN again after
+  sigterm    SIGTERM: the ECU's last frame on the bus is the (fixed) safe action
+Exit 0 when every check of the scenario holds; each failed check is printed.
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import can
+
+from e2e_frames import e2e_p05_crc_ok, e2e_p05_protect, get_intel, put_intel, raw_of, self_check
+
+SENSORS_ID, SENSORS_DATA_ID = 0x100, 0x1100  # LK_Sensors
+SENSORS_MAX_DELTA = 2  # models/manifest.json: --e2e LK_Sensors:0x1100:2
+STEER_ID, STEER_DATA_ID = 0x200, 0x1200  # LK_SteerCmd
+STATUS_ID = 0x700  # FLIPNET_Status
+LATERAL = (24, 16, 0.0005)  # LateralError 24|16@1- (0.0005,0) m
+HEADING = (40, 16, 0.001)  # HeadingError 40|16@1- (0.001,0) deg
+STEER = (24, 16, 0.0001)  # SteerRequest 24|16@1- (0.0001,0)
+STATES = {0: "INIT", 1: "WARMUP", 2: "RUN", 3: "DEGRADED"}
+PERIOD_S = 0.010
+STALE_MS = 50
+TIMER_ALLOWANCE_S = 0.010  # UML's timer and scheduling latency, on top of what the ECU promises
+
+failures = []
+
+
+def check(condition, what):
+    print(("ok:   " if condition else "FAIL: ") + what, flush=True)
+    if not condition:
+        failures.append(what)
+
+
+def quantized(value, factor):
+    return raw_of(value, factor, 0, 16, True) * factor
+
+
+def sensor_payload(lateral, heading, counter):
+    payload = bytearray(8)
+    put_intel(payload, LATERAL[0], LATERAL[1], raw_of(lateral, LATERAL[2], 0, 16, True))
+    put_intel(payload, HEADING[0], HEADING[1], raw_of(heading, HEADING[2], 0, 16, True))
+    e2e_p05_protect(payload, counter, SENSORS_DATA_ID)
+    return payload
+
+
+class Ecu:
+    """flipnet-ecu as a subprocess, its stderr in WORK/NAME.log and summary in WORK/NAME.json."""
+
+    def __init__(self, args, name, extra):
+        self.log_path = os.path.join(args.work, name + ".log")
+        self.json_path = os.path.join(args.work, name + ".json")
+        command = [args.ecu, "--model", args.model, "--can", args.iface, "--status-id", "0x700",
+                   "--stats-json", self.json_path, "--force"] + extra
+        print("+ " + " ".join(command), flush=True)
+        self.log = open(self.log_path, "w")
+        self.process = subprocess.Popen(command, stdout=self.log, stderr=subprocess.STDOUT)
+
+    def stop(self, sig=signal.SIGTERM):
+        if self.process.poll() is None:
+            self.process.send_signal(sig)
+        try:
+            code = self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            code = self.process.wait()
+        self.log.close()
+        with open(self.log_path) as f:
+            print(f.read(), end="", flush=True)
+        summary = None
+        if os.path.exists(self.json_path):
+            with open(self.json_path) as f:
+                summary = json.load(f)
+        return code, summary
+
+
+class Peer:
+    """The vehicle side: sends LK_Sensors, reads LK_SteerCmd and FLIPNET_Status."""
+
+    def __init__(self, iface):
+        self.bus = can.Bus(interface="socketcan", channel=iface,
+                           can_filters=[{"can_id": STEER_ID, "can_mask": 0x7FF},
+                                        {"can_id": STATUS_ID, "can_mask": 0x7FF}])
+        self.counter = 0
+        self.sent_log = []  # (E2E counter, CRC intact) of every sensor frame sent
+        self.send_failures = 0
+        self.state = None  # the last status frame's FLIPNET_State
+        self.status = None
+        self.steer = None
+        self.steer_frames = []  # (timestamp, steer, counter, crc_ok)
+        self.status_frames = []  # (timestamp, state name, payload)
+        self.last_frame = None  # the last frame of the ECU: (id, timestamp, payload)
+
+    def send(self, lateral, heading, corrupt=False, repeat=False):
+        counter = (self.counter - 1) % 256 if repeat else self.counter
+        payload = sensor_payload(lateral, heading, counter)
+        if corrupt:
+            payload[4] ^= 0x10  # one bit of LateralError after the CRC was computed
+        if not repeat:
+            self.counter = (self.counter + 1) % 256
+        try:
+            self.bus.send(can.Message(arbitration_id=SENSORS_ID, is_extended_id=False,
+                                      data=payload))
+            self.sent_log.append((counter, not corrupt))
+            return True
+        except can.CanError:
+            self.send_failures += 1
+            return False  # ENETDOWN while the link test has the interface down
+
+    def poll(self, timeout):
+        """Reads one ECU frame (or none within timeout); returns 'steer', 'status' or None."""
+        msg = self.bus.recv(timeout=timeout)
+        if msg is None or msg.is_error_frame:
+            return None
+        data = bytes(msg.data)
+        self.last_frame = (msg.arbitration_id, msg.timestamp, data)
+        if msg.arbitration_id == STEER_ID:
+            self.steer = get_intel(data, STEER[0], STEER[1], True) * STEER[2]
+            self.steer_frames.append((msg.timestamp, self.steer, data[2],
+                                      e2e_p05_crc_ok(data, STEER_DATA_ID)))
+            return "steer"
+        if msg.arbitration_id == STATUS_ID:
+            self.state = STATES.get(data[0] & 0x0F, "?")
+            self.status = data
+            self.status_frames.append((msg.timestamp, self.state, data))
+            return "status"
+        return None
+
+    def listen(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.poll(max(0.0, end - time.monotonic()))
+
+    def wait_for_ecu(self, timeout=10.0):
+        """Until the first status frame: the ECU's socket is open, so it sees every frame sent
+        from now on (a receiver that joins mid-stream rightly rejects its first E2E frame)."""
+        end = time.monotonic() + timeout
+        while self.state is None and time.monotonic() < end:
+            self.poll(0.1)
+        check(self.state is not None, "the ECU's status frames are on the bus")
+
+    def exchange(self, lateral, heading, timeout=2.0, **kwargs):
+        """Sends one observation, returns (steer, state) of the cycle that answers it."""
+        self.send(lateral, heading, **kwargs)
+        steer = None
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            kind = self.poll(end - time.monotonic())
+            if kind == "steer":
+                steer = self.steer
+            elif kind == "status" and steer is not None:
+                return steer, self.state
+        return None, None
+
+    def drive(self, seconds, lateral=0.2, heading=1.0, until=None, corrupt_every=0,
+              repeat_every=0):
+        """Sends sensors every PERIOD_S for `seconds` (or until the state is `until`)."""
+        end = time.monotonic() + seconds
+        next_send = time.monotonic()
+        sent = corrupted = repeated = 0
+        while time.monotonic() < end:
+            if until is not None and self.state == until:
+                return True, sent, corrupted, repeated
+            now = time.monotonic()
+            if now >= next_send:
+                n = sent + 1
+                is_corrupt = corrupt_every and n % corrupt_every == 0
+                is_repeat = repeat_every and n % repeat_every == 0 and not is_corrupt
+                self.send(lateral, heading, corrupt=bool(is_corrupt), repeat=bool(is_repeat))
+                sent += 1
+                corrupted += 1 if is_corrupt else 0
+                repeated += 1 if is_repeat else 0
+                next_send += PERIOD_S
+                if next_send < now:
+                    next_send = now + PERIOD_S
+            self.poll(max(0.0, min(next_send, end) - time.monotonic()))
+        return until is None, sent, corrupted, repeated
+
+
+def p05_rejections(sent_log, max_delta):
+    """AUTOSAR E2E_P05Check over the frames as sent, on its own terms: a bad CRC is ERROR; after
+    a good CRC the counter delta gives REPEATED (0), OK (1), OKSOMELOST (2..max_delta) or
+    WRONGSEQUENCE, and the counter is taken whatever the delta. Only OK/OKSOMELOST pass."""
+    last, rejected = 0xFF, 0
+    for counter, crc_ok in sent_log:
+        if not crc_ok:
+            rejected += 1
+            continue
+        delta = (counter - last) % 256
+        if delta == 0 or delta > max_delta:
+            rejected += 1
+        last = counter
+    return rejected
+
+
+def transitions(summary):
+    return [(t["from"], t["to"]) for t in summary["transitions"]] if summary else []
+
+
+def periodic(extra=()):
+    """A 10 ms loop whose deadline is the whole period and whose miss limit is out of reach: the
+    functional scenarios must not turn on how a loaded host schedules UML (flood checks timing)."""
+    return ["--period-us", "10000", "--deadline-us", "10000", "--miss-limit", "100000",
+            "--stale-ms", str(STALE_MS), "--rt-priority", "80"] + list(extra)
+
+
+def stop_while_driving(ecu, peer):
+    """SIGTERM while the sensors keep coming, so the end of the test is no sensor silence."""
+    ecu.process.send_signal(signal.SIGTERM)
+    end = time.monotonic() + 5
+    while ecu.process.poll() is None and time.monotonic() < end:
+        peer.drive(0.05)
+    code, summary = ecu.stop()
+    peer.listen(0.2)  # the frames sent at shutdown, still queued on the peer's socket
+    return code, summary
+
+
+def scenario_open_loop(args):
+    rows = []
+    with open(args.observations) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                rows.append([float(v) for v in line.split(",")])
+    quantized_path = os.path.join(args.work, "open_loop_observations.csv")
+    with open(quantized_path, "w") as f:
+        for lateral, heading in rows:
+            f.write("%.9g,%.9g\n" % (quantized(lateral, LATERAL[2]), quantized(heading, HEADING[2])))
+    replay_path = os.path.join(args.work, "open_loop_replay.csv")
+    subprocess.run([args.replay, args.model, "-i", quantized_path, "-o", replay_path, "--force",
+                    "--quiet"], check=True)
+    with open(replay_path) as f:
+        expected = [float(line.split(",")[0]) for line in f if line.strip() and line[0] != "#"]
+    check(len(expected) == len(rows), "flipnet-replay gave %d actions for %d rows"
+          % (len(expected), len(rows)))
+
+    ecu = Ecu(args, "open_loop", ["--trigger", "LK_Sensors", "--period-us", "300000"])
+    peer = Peer(args.iface)
+    # The first timeout cycle's status frame says the ECU is up and listening.
+    peer.listen(0.0)
+    start = time.monotonic()
+    while peer.state is None and time.monotonic() - start < 10:
+        peer.poll(0.5)
+    check(peer.state == "INIT", "the ECU reports INIT before the first sensor frame")
+    got = []
+    for lateral, heading in rows:
+        steer, state = peer.exchange(lateral, heading)
+        got.append((steer, state))
+    code, summary = ecu.stop()
+    check(code == 0, "flipnet-ecu exit status %s" % code)
+    obs_len = 16
+    warmup_ok = all(s == "WARMUP" and a == 0.0 for a, s in got[:obs_len - 1])
+    check(warmup_ok, "steps 0-%d: WARMUP and the safe action 0" % (obs_len - 2))
+    worst, mismatches = 0.0, 0
+    for k in range(obs_len - 1, len(rows)):
+        steer, state = got[k]
+        if steer is None or state != "RUN":
+            mismatches += 1
+            continue
+        want = quantized(max(-1.0, min(1.0, expected[k])), STEER[2])
+        worst = max(worst, abs(steer - want))
+        if abs(steer - want) > STEER[2] * 1.01:  # one quantum: float vs double at a .5 boundary
+            mismatches += 1
+    exact = sum(1 for k in range(obs_len - 1, len(rows)) if got[k][0] is not None and
+                abs(got[k][0] - quantized(expected[k], STEER[2])) < 1e-9)
+    check(mismatches == 0, "steps %d-%d: RUN with flipnet-replay's action quantized to 1e-4 "
+          "(worst difference %.2g, %d of %d exact)" % (obs_len - 1, len(rows) - 1, worst, exact,
+                                                      len(rows) - obs_len + 1))
+    frames = peer.steer_frames
+    check(all(crc for _, _, _, crc in frames), "all %d action frames pass the peer's E2E CRC check"
+          % len(frames))
+    counters = [c for _, _, c, _ in frames]
+    check(all((b - a) % 256 == 1 for a, b in zip(counters, counters[1:])),
+          "the action frames' E2E counter steps by 1")
+    if summary:
+        check(summary["frames"]["e2e_rejected"] == 0 and summary["deadline_misses"] == 0,
+              "no E2E rejection, no deadline miss")
+        check(summary["cycles_in_state"]["RUN"] == len(rows) - obs_len + 1,
+              "RUN cycles %d" % summary["cycles_in_state"]["RUN"])
+
+
+def scenario_silence(args):
+    ecu = Ecu(args, "silence", periodic())
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    reached, *_ = peer.drive(5.0, until="RUN")
+    check(reached, "RUN within 5 s of sensor frames")
+    peer.drive(0.5)
+    policy_steer = peer.steer
+    last_sent = time.time()  # the bus stamps are CLOCK_REALTIME too
+    safe_at = None
+    end = time.monotonic() + 1.0
+    while time.monotonic() < end and safe_at is None:
+        if peer.poll(0.1) == "status" and peer.state == "DEGRADED":
+            safe_at = peer.steer_frames[-1][0]
+            check(peer.steer_frames[-1][1] == 0.0, "the DEGRADED cycle sends the safe action 0")
+    check(safe_at is not None, "DEGRADED after the sensors went silent")
+    if safe_at is not None:
+        delay = safe_at - last_sent
+        bound = STALE_MS / 1000 + PERIOD_S
+        check(delay <= bound + TIMER_ALLOWANCE_S, "safe action %.1f ms after the last sensor frame "
+              "(stale-ms %d + period %.0f ms = %.0f ms, + %.0f ms timer allowance)"
+              % (delay * 1e3, STALE_MS, PERIOD_S * 1e3, bound * 1e3, TIMER_ALLOWANCE_S * 1e3))
+    check(policy_steer not in (None, 0.0), "the policy's action before was not the safe one (%s)"
+          % policy_steer)
+    resumed_at = time.monotonic()
+    back, *_ = peer.drive(3.0, until="RUN")
+    check(back, "RUN again %.2f s after the sensors resumed" % (time.monotonic() - resumed_at))
+    code, summary = ecu.stop()
+    check(code == 0, "flipnet-ecu exit status %s" % code)
+    moves = transitions(summary)
+    check(("RUN", "DEGRADED") in moves and ("DEGRADED", "RUN") in moves,
+          "state history %s" % moves)
+    if summary:
+        kinds = [t["faults"] for t in summary["transitions"] if t["to"] == "DEGRADED"]
+        check(any("stale input" in f for f in kinds), "DEGRADED for stale input: %s" % kinds)
+
+
+def scenario_e2e(args):
+    ecu = Ecu(args, "e2e", periodic())
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    reached, *_ = peer.drive(5.0, until="RUN")
+    check(reached, "RUN within 5 s")
+    _, sent, corrupted, repeated = peer.drive(3.0, corrupt_every=10, repeat_every=25)
+    peer.drive(0.1)
+    code, summary = stop_while_driving(ecu, peer)
+    check(peer.send_failures == 0, "every sensor frame was sent (%d failures)" % peer.send_failures)
+    check(code == 0, "flipnet-ecu exit status %s" % code)
+    rejected = summary["frames"]["e2e_rejected"] if summary else -1
+    expected = p05_rejections(peer.sent_log, SENSORS_MAX_DELTA)
+    check(rejected == expected, "E2E rejections %d, the peer's own E2E check expects %d (%d "
+          "corrupted and %d repeated among %d frames)" % (rejected, expected, corrupted, repeated,
+                                                        len(peer.sent_log)))
+    check(peer.status is not None and peer.status[6] == min(255, rejected),
+          "the status frame's FLIPNET_E2eRejections says %s" % (peer.status[6] if peer.status else None))
+    moves = transitions(summary)
+    check(moves == [("INIT", "WARMUP"), ("WARMUP", "RUN")], "RUN throughout: %s" % moves)
+
+
+def flood_run(args, name, with_flood):
+    """3 s of RUN, with or without cangen flooding other ids; the ECU's summary and the rate.
+    cangen starts before and stops after the ECU: starting and ending a process stalls the
+    whole UML guest (its kernel is not preemptible), which says nothing about the flood."""
+    flood = None
+    if with_flood:
+        flood = subprocess.Popen(["cangen", args.iface, "-g", "0", "-I", "555", "-L", "8", "-D",
+                                  "i", "-p", "1"], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL, preexec_fn=normal_scheduling)
+        time.sleep(0.5)
+    ecu = Ecu(args, name, periodic(["--cpu", "0"]))
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    reached, *_ = peer.drive(5.0, until="RUN")
+    check(reached, "%s: RUN within 5 s" % name)
+    stats = "/sys/class/net/%s/statistics/rx_packets" % args.iface
+    with open(stats) as f:
+        rx_before = int(f.read())
+    start = time.monotonic()
+    peer.drive(3.0)
+    seconds = time.monotonic() - start
+    with open(stats) as f:
+        rate = (int(f.read()) - rx_before) / seconds
+    code, summary = stop_while_driving(ecu, peer)
+    if flood:
+        flood.terminate()
+        flood.wait()
+    check(code == 0 and summary is not None, "%s: flipnet-ecu exit status %s" % (name, code))
+    return summary, rate
+
+
+def normal_scheduling():
+    """cangen must not inherit the peer's SCHED_FIFO: at -g 0 it would never yield."""
+    os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+
+
+def scenario_flood(args):
+    # The peer is the vehicle's sensor ECU: real time like flipnet-ecu, above the flood.
+    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(70))
+    quiet, quiet_rate = flood_run(args, "flood_baseline", False)
+    loud, loud_rate = flood_run(args, "flood", True)
+    if quiet is None or loud is None:
+        return
+    # A saturated 500 kbit/s bus carries about 4000 8-byte frames/s; cangen -g 0 is as fast as
+    # the guest can send, which in UML is of that order.
+    check(loud_rate > 2000, "flood: %.0f frames/s on %s (%.0f without cangen)"
+          % (loud_rate, args.iface, quiet_rate))
+    for label, s in (("without", quiet), ("with", loud)):
+        w = s["wake_latency"]
+        print("%s flood: %d cycles in %.2f s, skipped %d, misses %d, wake p50 %.0f p99 %.0f max "
+              "%.0f us" % (label, s["cycles"], s["duration_s"], s["skipped_periods"],
+                           s["deadline_misses"], w["p50_us"], w["p99_us"], w["max_us"]),
+              flush=True)
+    check(loud["frames"]["not_bound"] == 0 and loud["frames"]["kernel_rx_drops"] == 0,
+          "the filters kept the flood out of the ECU's socket: no foreign frame, no drop")
+    check(loud["skipped_periods"] <= quiet["skipped_periods"] + 2,
+          "periods skipped with the flood %d, without %d (+2 allowed for a shared host)"
+          % (loud["skipped_periods"], quiet["skipped_periods"]))
+    check(loud["wake_latency"]["p99_us"] <= 2 * quiet["wake_latency"]["p99_us"] + 1000,
+          "wake latency p99 with the flood %.0f us, without %.0f us (at most 2x + 1 ms)"
+          % (loud["wake_latency"]["p99_us"], quiet["wake_latency"]["p99_us"]))
+    check(transitions(loud) == [("INIT", "WARMUP"), ("WARMUP", "RUN")],
+          "RUN throughout the flood: %s" % transitions(loud))
+
+
+def scenario_link(args):
+    ecu = Ecu(args, "link", periodic())
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    reached, *_ = peer.drive(5.0, until="RUN")
+    check(reached, "RUN within 5 s")
+    subprocess.run(["ip", "link", "set", args.iface, "down"], check=True)
+    peer.drive(0.3)
+    subprocess.run(["ip", "link", "set", args.iface, "up"], check=True)
+    peer.state = None
+    back, *_ = peer.drive(3.0, until="RUN")
+    check(back, "RUN again after the interface came back up")
+    peer.drive(0.2)
+    code, summary = stop_while_driving(ecu, peer)
+    check(code == 0, "flipnet-ecu exit status %s (it survived the link going down)" % code)
+    moves = transitions(summary)
+    check(("RUN", "DEGRADED") in moves and moves[-1] == ("DEGRADED", "RUN"),
+          "state history %s" % moves)
+    if summary:
+        frames = summary["frames"]
+        check(frames["link_down_events"] >= 1 and frames["link_up_events"] >= 1,
+              "link down/up events %d/%d" % (frames["link_down_events"], frames["link_up_events"]))
+
+
+def scenario_sigterm(args):
+    ecu = Ecu(args, "sigterm", periodic(["--safe-action", "0.125"]))
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    reached, *_ = peer.drive(5.0, until="RUN")
+    check(reached, "RUN within 5 s")
+    peer.drive(0.3)
+    ecu.process.send_signal(signal.SIGTERM)
+    peer.listen(1.0)
+    code, summary = ecu.stop()
+    check(code == 0, "flipnet-ecu exit status %s after SIGTERM" % code)
+    last = peer.last_frame
+    check(last is not None and last[0] == STEER_ID, "the last ECU frame on the bus is the action "
+          "frame (id %s)" % (hex(last[0]) if last else None))
+    if last is not None and last[0] == STEER_ID:
+        steer = get_intel(last[2], STEER[0], STEER[1], True) * STEER[2]
+        check(abs(steer - 0.125) < 1e-9 and e2e_p05_crc_ok(last[2], STEER_DATA_ID),
+              "it carries the safe action 0.125 (got %s) with a valid E2E CRC" % steer)
+    check(summary is not None and summary["stopped_by"] == "signal", "the summary says stopped by "
+          "a signal")
+
+
+SCENARIOS = {
+    "open_loop": scenario_open_loop,
+    "silence": scenario_silence,
+    "e2e": scenario_e2e,
+    "flood": scenario_flood,
+    "link": scenario_link,
+    "sigterm": scenario_sigterm,
+}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("scenario", choices=sorted(SCENARIOS))
+    parser.add_argument("--ecu", required=True)
+    parser.add_argument("--model", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--replay")
+    parser.add_argument("--observations")
+    parser.add_argument("--iface", default=os.environ.get("CAN_BENCH_FD_IF", "vcan0"))
+    args = parser.parse_args()
+    self_check()
+    os.makedirs(args.work, exist_ok=True)
+    SCENARIOS[args.scenario](args)
+    print("%s: %s" % (args.scenario, "PASS" if not failures else "FAIL (%d)" % len(failures)),
+          flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

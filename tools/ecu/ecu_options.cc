@@ -1,0 +1,137 @@
+#include "tools/ecu/ecu_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "runtime/can/can_frame.h"
+#include "tools/common/tool_error.h"
+
+namespace flipnet::tools::ecu {
+namespace {
+
+void check_range(int64_t value, int64_t low, int64_t high, const char* flag, const char* unit) {
+  if (value < low || value > high) {
+    std::ostringstream message;
+    message << flag << " " << value << ": must be " << low << " to " << high << unit;
+    throw ToolError(message.str());
+  }
+}
+
+double parse_number(const std::string& text, const char* flag) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
+    throw ToolError(std::string(flag) + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::vector<double> parse_safe_values(const std::string& text) {
+  std::vector<double> values;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) values.push_back(parse_number(item, "--safe-action"));
+  if (values.empty() || text.back() == ',')
+    throw ToolError("--safe-action '" + text + "': expected hold, zero or v1,v2,...");
+  return values;
+}
+
+}  // namespace
+
+uint32_t parse_can_id(const std::string& text, const char* flag, bool* extended) {
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 0);
+  if (text.empty() || text[0] == '-' || end != text.c_str() + text.size() || errno != 0)
+    throw ToolError(std::string(flag) + " '" + text + "': not a CAN id (e.g. 0x700)");
+  if (value > can::kMaxExtendedId)
+    throw ToolError(std::string(flag) + " '" + text + "': above the 29-bit maximum 0x1FFFFFFF");
+  *extended = value > can::kMaxStandardId;
+  return static_cast<uint32_t>(value);
+}
+
+EcuPlan plan_ecu(const EcuArguments& a) {
+  EcuPlan plan;
+  plan.arguments = a;
+  if (a.model.empty()) throw ToolError("--model is required (a .flip blob with a CAN binding)");
+  if (a.can.empty()) throw ToolError("--can is required (a CAN interface, e.g. can0 or vcan0)");
+  check_range(a.period_us, 100, 10000000, "--period-us", " us");
+  plan.period_ns = a.period_us * 1000;
+  const int64_t deadline_us = a.deadline_us == 0 ? a.period_us / 2 : a.deadline_us;
+  check_range(deadline_us, 1, a.period_us, "--deadline-us", " us (at most the period)");
+  plan.deadline_ns = deadline_us * 1000;
+  if (a.stale_ms != 0) check_range(a.stale_ms, 1, 600000, "--stale-ms", " ms");
+  plan.stale_ns = a.stale_ms * 1000000;
+  check_range(a.recover_cycles, 1, 1000000, "--recover-cycles", "");
+  check_range(a.miss_limit, 1, 1000000, "--miss-limit", "");
+  check_range(a.e2e_fault_limit, 1, 1000000, "--e2e-fault-limit", "");
+  check_range(a.max_drain, 1, 4096, "--max-drain", " frames");
+  if (a.rt_priority != 0) check_range(a.rt_priority, 1, 99, "--rt-priority", " (SCHED_FIFO)");
+  if (a.cpu != -1) check_range(a.cpu, 0, 1023, "--cpu", "");
+  if (!(a.duration_s >= 0.0) || a.duration_s > 1e7)
+    throw ToolError("--duration-s: must be 0 (until a signal) to 1e7 seconds");
+  plan.duration_ns = static_cast<int64_t>(std::llround(a.duration_s * 1e9));
+  if (a.safe_action == "zero") {
+    plan.safe_kind = control::SafeActionKind::kZero;
+  } else if (a.safe_action == "hold") {
+    plan.safe_kind = control::SafeActionKind::kHold;
+  } else {
+    plan.safe_kind = control::SafeActionKind::kFixed;
+    plan.safe_values = parse_safe_values(a.safe_action);
+  }
+  if (!a.status_id.empty()) {
+    plan.has_status = true;
+    plan.status_id = parse_can_id(a.status_id, "--status-id", &plan.status_extended);
+  }
+  return plan;
+}
+
+control::LoopConfig make_loop_config(const EcuPlan& plan, const can::IoBinding& binding,
+                                     uint32_t action_dim) {
+  control::LoopConfig config;
+  const EcuArguments& a = plan.arguments;
+  config.deadline_ns = plan.deadline_ns;
+  config.stale_ns = plan.stale_ns;
+  config.supervisor.recover_cycles = static_cast<uint32_t>(a.recover_cycles);
+  config.supervisor.miss_limit = static_cast<uint32_t>(a.miss_limit);
+  config.e2e_fault_limit = static_cast<uint32_t>(a.e2e_fault_limit);
+  config.max_drain_frames = static_cast<uint32_t>(a.max_drain);
+  config.send_status = plan.has_status;
+  config.status_id = plan.status_id;
+  config.status_extended = plan.status_extended;
+  config.safe_action.kind = plan.safe_kind;
+  if (plan.safe_kind == control::SafeActionKind::kFixed) {
+    if (plan.safe_values.size() != action_dim)
+      throw ToolError("--safe-action: " + std::to_string(plan.safe_values.size()) +
+                      " values, the model has " + std::to_string(action_dim) + " actions");
+    config.safe_action.count = action_dim;
+    for (uint32_t i = 0; i < action_dim; ++i)
+      config.safe_action.values[i] = static_cast<float>(plan.safe_values[i]);
+  }
+  if (!a.trigger.empty()) {
+    uint32_t m = binding.find_message_by_name(a.trigger.c_str());
+    if (m == can::kNoMessage && (a.trigger[0] >= '0' && a.trigger[0] <= '9')) {
+      bool extended = false;
+      const uint32_t id = parse_can_id(a.trigger, "--trigger", &extended);
+      m = binding.find_message(id, extended);
+    }
+    if (m == can::kNoMessage || !binding.is_receive(m)) {
+      std::string known;
+      for (uint32_t i = 0; i < binding.message_count; ++i) {
+        if (!binding.is_receive(i)) continue;
+        std::ostringstream name;
+        name << (known.empty() ? "" : ", ") << binding.message_name(i) << " (0x" << std::hex
+             << binding.messages[i].id << ")";
+        known += name.str();
+      }
+      throw ToolError("--trigger '" + a.trigger + "': not a received message of the blob's " +
+                      "binding; received: " + known);
+    }
+    config.trigger_message = m;
+  }
+  return config;
+}
+
+}  // namespace flipnet::tools::ecu

@@ -1,0 +1,29 @@
+# flipnet-plant: a flipnet-sim plant on a CAN bus, in lock step with the ECU (host tool,
+# exceptions allowed; docs/plant.md). Everything but main.cc is the library flipnet_plant, which
+# tests/plant links. It reuses flipnet_sim for the loop and the reports, flipnet_dbc for the DBC,
+# and the exporter's binding rules (signal lookup, runtime layouts, E2E header), so the plant
+# reads the DBC exactly as the ECU's blob was made from it.
+if(NOT TARGET flipnet_export OR NOT TARGET flipnet_sim)
+  message(WARNING "flipnet_export or flipnet_sim is missing: flipnet-plant is not built")
+  return()
+endif()
+
+add_library(flipnet_plant STATIC
+  actuator_reader.cc
+  bus_binding.cc
+  bus_controller.cc
+  bus_summary.cc
+  ecu_status.cc
+  plant_plan.cc
+  plant_report.cc
+  sensor_frames.cc
+  socket_transport.cc
+)
+target_include_directories(flipnet_plant PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_plant PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet_plant PUBLIC flipnet_sim flipnet_export flipnet_dbc flipnet_tool_files
+  flipnet_port_linux nlohmann_json::nlohmann_json)
+
+add_executable(flipnet-plant main.cc)
+target_compile_options(flipnet-plant PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet-plant PRIVATE flipnet_plant CLI11::CLI11)

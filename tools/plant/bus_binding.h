@@ -1,0 +1,71 @@
+// What flipnet-plant sends and receives, resolved from the DBC and the flags once at start: the
+// sensor messages (the --obs signals, sent), the actuator messages (the --act signals, received)
+// and the ECU's status message (--status), each with its runtime signal layouts and, where --e2e
+// names it, the E2E Profile 05 settings the exporter would compile into the ECU's blob.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/can/can_frame.h"
+#include "runtime/can/e2e_profile05.h"
+#include "runtime/can/signal_layout.h"
+#include "tools/dbc/dbc_model.h"
+#include "tools/sim/plant.h"
+
+namespace flipnet::tools::plant {
+
+struct BoundSignalLayout {
+  std::string name;
+  size_t index = 0;  // observation or action component
+  can::SignalLayout layout{};
+};
+
+struct BusMessage {
+  std::string name;
+  uint32_t id = 0;
+  bool extended = false;
+  bool fd = false;
+  uint8_t length = 0;
+  std::vector<BoundSignalLayout> signals;  // in DBC order
+  std::optional<can::E2eP05Config> e2e;
+
+  bool matches(const can::CanFrame& frame) const {
+    return frame.id == id && (frame.extended != 0) == extended;
+  }
+  can::CanFrame empty_frame() const;  // id, flags, length set; payload zero
+};
+
+// The status frame: FLIPNET_State is required, the counters are read when the DBC has them.
+struct StatusLayout {
+  BusMessage message;  // signals unused
+  can::SignalLayout state{};
+  std::optional<can::SignalLayout> bus_state, alive, deadline_misses, stale_cycles, e2e_rejections,
+      drops;
+};
+
+struct BusBinding {
+  std::vector<BusMessage> sensors;    // in order of first use by --obs
+  std::vector<BusMessage> actuators;  // in order of first use by --act
+  StatusLayout status;
+  size_t obs_dim = 0;
+  size_t action_dim = 0;
+  std::vector<std::string> warnings;  // e.g. a bound message with a CRC signal but no --e2e
+};
+
+struct BindingFlags {
+  std::vector<std::string> obs, act, e2e;
+  std::string status;
+};
+
+// Throws ToolError naming the flag item and the DBC place: a signal not in the DBC (or in
+// several messages, or multiplexed), a count other than the plant's dimensions, a message both
+// sent and received, --status on a bound message or without FLIPNET_State, --e2e on a message no
+// --obs/--act signal uses (or twice, or overlapping a bound signal).
+BusBinding make_bus_binding(const DbcDatabase& db, const BindingFlags& flags,
+                            const sim::Plant& plant);
+
+}  // namespace flipnet::tools::plant
