@@ -13,8 +13,9 @@ steps=${3:-100}
 iface=${CAN_BENCH_FD_IF:-vcan0}
 mkdir -p "$out"
 cd "$root"
-# The binding, exactly as models/manifest.json exported the blob.
-mapfile -t binding < <(/usr/bin/python3 - <<'PY'
+# The binding, exactly as models/manifest.json exported the blob. (No process substitution: a
+# UML guest has no /dev/fd.)
+binding_text=$(/usr/bin/python3 - <<'PY'
 import json
 entry = next(e for e in json.load(open("models/manifest.json"))
              if e["task"] == "lane-keeping" and e["net"] == "flipnet")
@@ -25,6 +26,7 @@ for i, a in enumerate(args):
         print(args[i + 1])
 PY
 )
+mapfile -t binding <<< "$binding_text"
 ecu=("$build/tools/ecu/flipnet-ecu" --model models/lane-keeping/flipnet.flip --can "$iface"
   --period-us 50000 --rt-priority 80 --status-id 0x700 --stats-json "$out/ecu-summary.json"
   --force)
