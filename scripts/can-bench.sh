@@ -12,8 +12,8 @@
 #   CAN_BENCH_KEEP=1 (keep the work directory: init script, UML console, logs).
 # The command sees CAN_BENCH_MODE (uml|native), CAN_BENCH_FD_IF and CAN_BENCH_CLASSIC_IF (vcan0
 # and vcan1 in UML; unique names natively, so parallel runs on one host do not collide).
-# Exit status: the command's; 124 timeout; 77 no CAN stack at all (CTest's SKIP); 125 the bench
-# itself failed.
+# Exit status: the command's; 124 timeout; 77 no CAN stack at all (CTest's SKIP), or 125 with
+# CAN_BENCH_REQUIRED=1; 125 the bench itself failed.
 set -uo pipefail
 
 timeout_s=180
@@ -58,20 +58,30 @@ native_has_vcan() {
   ip link del dev "$probe" 2> /dev/null
 }
 
+# No CAN stack is a skip (77) for a developer's ctest; with CAN_BENCH_REQUIRED=1 (scripts/test.sh,
+# which installs the bench, so CI) it is a failure: a HIL test must not pass by not running.
+skip() {
+  if [ "${CAN_BENCH_REQUIRED:-0}" = 1 ]; then
+    say "FAIL (CAN_BENCH_REQUIRED=1): $*"
+    exit 125
+  fi
+  say "SKIP: $*"
+  exit 77
+}
+
 if [ "$mode" = auto ]; then
   if [ -n "$uml_modules" ]; then
     mode=uml
   elif native_has_vcan; then
     mode=native
   else
-    say "SKIP: no CAN stack: no User-Mode Linux with CAN modules (apt-get install" \
+    skip "no CAN stack: no User-Mode Linux with CAN modules (apt-get install" \
       "user-mode-linux) and the host kernel ($(uname -r)) has no vcan"
-    exit 77
   fi
 fi
 case "$mode" in
-  uml) [ -n "$uml_modules" ] || { say "SKIP: --uml, but no linux.uml with CAN modules"; exit 77; } ;;
-  native) native_has_vcan || { say "SKIP: --native, but 'ip link add type vcan' fails here"; exit 77; } ;;
+  uml) [ -n "$uml_modules" ] || skip "--uml, but no linux.uml with CAN modules" ;;
+  native) native_has_vcan || skip "--native, but 'ip link add type vcan' fails here" ;;
   *) say "unknown mode '$mode' (uml, native or auto)"; exit 125 ;;
 esac
 

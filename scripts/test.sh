@@ -12,6 +12,9 @@ for arg in "$@"; do
   esac
 done
 "$root/scripts/setup.sh"
+# setup.sh installed the CAN bench (User-Mode Linux): from here a HIL test that cannot boot it
+# fails instead of skipping.
+export CAN_BENCH_REQUIRED=1
 build=${FLIPNET_BUILD_DIR:-$root/build}
 FLIPNET_BUILD_DIR=$build "$root/scripts/build.sh" -DFLIPNET_WERROR=ON -DFLIPNET_BUILD_TESTS=ON
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"

@@ -84,8 +84,9 @@ class CanSocket {
   int native_handle() const { return fd_; }  // for poll/epoll; never read or write it directly
 
  private:
-  static constexpr size_t kBatch = 16;         // messages per recvmmsg call
-  static constexpr size_t kControlBytes = 64;  // room for a timespec and a u32 cmsg
+  static constexpr size_t kBatch = 16;               // messages per recvmmsg call
+  static constexpr size_t kControlBytes = 64;        // room for a timespec and a u32 cmsg
+  static constexpr int64_t kLinkProbeNs = 20000000;  // link checks while down: every 20 ms
 
   CanPortError attach();  // look the name up, check the MTU, set the filters, bind
   void check_link();      // while down or gone: see whether the interface is back
@@ -99,6 +100,7 @@ class CanSocket {
   bool bitrate_switch_ = true;
   bool fd_enabled_ = false;
   CanLinkState link_ = CanLinkState::kUp;
+  int64_t next_link_probe_ns_ = 0;
   can_filter filters_[kMaxCanRxIds] = {};
   size_t filter_count_ = 0;
   CanSocketCounters counters_;

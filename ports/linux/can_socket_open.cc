@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "ports/linux/can_socket.h"
+#include "ports/linux/monotonic_clock.h"
 
 namespace flipnet::linux_port {
 
@@ -128,6 +129,11 @@ CanPortError CanSocket::attach() {
 }
 
 void CanSocket::check_link() {
+  // While down or gone every receive and send would probe; once per kLinkProbeNs is enough, and
+  // re-attaching takes the kernel's RTNL lock, which `ip link` may be holding.
+  const int64_t now = monotonic_ns();
+  if (now < next_link_probe_ns_) return;
+  next_link_probe_ns_ = now + kLinkProbeNs;
   if (link_ == CanLinkState::kGone) {
     if (attach().ok()) ++counters_.reattachments;  // attach() sets link_ only when it binds
     return;

@@ -20,13 +20,18 @@ timespec to_timespec(int64_t ns) {
   return t;
 }
 
-// Sleeps until the absolute monotonic time `wake_ns`; false when a stop was requested first.
-bool sleep_until(int64_t wake_ns) {
+// Sleeps until the absolute monotonic time `wake_ns`; false when a stop was requested first or
+// the call failed (*error set). A signal landing between the check and the call is seen at the
+// next wake, at most one period late: clock_nanosleep cannot unblock signals atomically.
+bool sleep_until(int64_t wake_ns, int* error) {
   const timespec wake = to_timespec(wake_ns);
   while (!stop_requested()) {
-    const int error = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
-    if (error == 0) return true;
-    if (error != EINTR) return false;
+    const int result = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
+    if (result == 0) return true;
+    if (result != EINTR) {
+      *error = result;
+      return false;
+    }
   }
   return false;
 }
@@ -63,12 +68,15 @@ bool past(int64_t end_ns, int64_t now_ns) {
 }
 
 void run_periodic(control::ControlLoop& loop, const DriverConfig& config, int64_t end_ns,
-                  FaultMark& mark) {
+                  FaultMark& mark, DriverResult* result) {
   MonotonicClock clock;
   control::PeriodSchedule schedule;
   schedule.start(clock.now_ns() + config.period_ns, config.period_ns);
   while (!past(end_ns, schedule.next_wake_ns())) {
-    if (!sleep_until(schedule.next_wake_ns())) return;
+    if (!sleep_until(schedule.next_wake_ns(), &result->error)) {
+      if (result->error != 0) result->failed_call = "clock_nanosleep";
+      return;
+    }
     const int64_t woke = clock.now_ns();
     loop.drain();
     loop.run_cycle(schedule.next_wake_ns(), woke);
@@ -79,7 +87,7 @@ void run_periodic(control::ControlLoop& loop, const DriverConfig& config, int64_
 }
 
 void run_triggered(control::ControlLoop& loop, CanSocket& socket, const DriverConfig& config,
-                   int64_t end_ns, FaultMark& mark) {
+                   int64_t end_ns, FaultMark& mark, DriverResult* result) {
   MonotonicClock clock;
   int64_t timeout_at = clock.now_ns() + config.period_ns;
   pollfd wait{};
@@ -88,11 +96,16 @@ void run_triggered(control::ControlLoop& loop, CanSocket& socket, const DriverCo
   while (!stop_requested()) {
     int64_t now = clock.now_ns();
     if (past(end_ns, now)) return;
-    if (now < timeout_at) {
-      const timespec left = to_timespec(timeout_at - now);
+    const int64_t wait_until = end_ns != 0 && end_ns < timeout_at ? end_ns : timeout_at;
+    if (now < wait_until) {
+      const timespec left = to_timespec(wait_until - now);
       wait.revents = 0;
       const int ready = ppoll(&wait, 1, &left, nullptr);
-      if (ready < 0 && errno != EINTR) return;
+      if (ready < 0 && errno != EINTR) {
+        result->error = errno;
+        result->failed_call = "ppoll";
+        return;
+      }
       if (stop_requested()) return;
     }
     const int64_t woke = clock.now_ns();
@@ -109,7 +122,10 @@ void run_triggered(control::ControlLoop& loop, CanSocket& socket, const DriverCo
     } else if (drained.frames == 0 && (wait.revents & (POLLERR | POLLHUP)) != 0) {
       // An error condition (link down) keeps the socket readable with nothing to read: wait out
       // a tenth of the period instead of spinning on it.
-      sleep_until(woke + config.period_ns / 10);
+      if (!sleep_until(woke + config.period_ns / 10, &result->error) && result->error != 0) {
+        result->failed_call = "clock_nanosleep";
+        return;
+      }
     }
     mark.on_cycle(loop.statistics().cycles);
   }
@@ -124,10 +140,11 @@ DriverResult run_control_loop(control::ControlLoop& loop, CanSocket& socket,
   result.start_ns = clock.now_ns();
   const int64_t end_ns = config.duration_ns > 0 ? result.start_ns + config.duration_ns : 0;
   FaultMark mark(config.fault_mark_after_cycles);
+  loop.begin(result.start_ns);
   if (config.triggered) {
-    run_triggered(loop, socket, config, end_ns, mark);
+    run_triggered(loop, socket, config, end_ns, mark, &result);
   } else {
-    run_periodic(loop, config, end_ns, mark);
+    run_periodic(loop, config, end_ns, mark, &result);
   }
   result.page_faults_after_warmup = mark.since_mark();
   result.end_ns = clock.now_ns();

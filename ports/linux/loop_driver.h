@@ -24,6 +24,8 @@ struct DriverResult {
   int64_t end_ns = 0;
   long page_faults_after_warmup = -1;  // minor + major faults of the loop thread, -1 if unread
   bool stopped_by_signal = false;
+  int error = 0;                 // errno of a wait that failed (the loop stopped on it), else 0
+  const char* failed_call = "";  // "clock_nanosleep" or "ppoll"
 };
 
 DriverResult run_control_loop(control::ControlLoop& loop, CanSocket& socket,

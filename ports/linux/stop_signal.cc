@@ -1,5 +1,6 @@
 #include "ports/linux/stop_signal.h"
 
+#include <pthread.h>
 #include <signal.h>
 
 namespace flipnet::linux_port {
@@ -21,6 +22,14 @@ bool install_stop_signal_handlers() {
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;  // no SA_RESTART: interrupted waits return EINTR
   return sigaction(SIGINT, &action, nullptr) == 0 && sigaction(SIGTERM, &action, nullptr) == 0;
+}
+
+bool set_stop_signals_blocked(bool blocked) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return pthread_sigmask(blocked ? SIG_BLOCK : SIG_UNBLOCK, &set, nullptr) == 0;
 }
 
 bool stop_requested() {

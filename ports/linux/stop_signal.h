@@ -11,4 +11,9 @@ bool stop_requested();
 int stop_signal_number();  // the signal that asked, 0 if none
 void request_stop();       // the same as a signal, for a duration limit or a test
 
+// Blocks (or unblocks) SIGINT and SIGTERM in the calling thread; a thread started meanwhile
+// inherits the mask. Threads other than the loop's start blocked, so the signal reaches the loop
+// and wakes its sleep.
+bool set_stop_signals_blocked(bool blocked);
+
 }  // namespace flipnet::linux_port

@@ -18,19 +18,22 @@ Status ControlLoop::check_config(const LoopConfig& config) const {
   if (config.max_drain_frames == 0)
     return Status::Error(ErrorCode::kBadArgument, "frames drained per cycle");
   const SafeAction& safe = config.safe_action;
-  if (safe.kind == SafeActionKind::kFixed) {
-    if (safe.count != action_dim_)
-      return Status::Error(ErrorCode::kBadArgument, "safe action values (count)", safe.count);
-    for (uint32_t i = 0; i < binding_->signal_count; ++i) {
-      const blob::SignalRecord& s = binding_->signals[i];
-      if (binding_->is_receive(s.message_index)) continue;
-      const float v = safe.values[s.model_index];
-      const bool outside = can::has_range(s.layout) && (v < static_cast<float>(s.layout.minimum) ||
-                                                        v > static_cast<float>(s.layout.maximum));
-      if (!std::isfinite(v) || outside)
-        return Status::Error(ErrorCode::kBadArgument, "safe action value outside its signal",
-                             s.model_index);
-    }
+  const bool fixed = safe.kind == SafeActionKind::kFixed;
+  if (fixed && safe.count != action_dim_)
+    return Status::Error(ErrorCode::kBadArgument, "safe action values (count)", safe.count);
+  // Zero is what kZero sends, and what kHold sends before the first policy action: each value
+  // must go out as it is, never clamped into a different command.
+  for (uint32_t i = 0; i < binding_->signal_count; ++i) {
+    const blob::SignalRecord& s = binding_->signals[i];
+    if (binding_->is_receive(s.message_index)) continue;
+    const float v = fixed ? safe.values[s.model_index] : 0.0f;
+    const bool outside = can::has_range(s.layout) && (v < static_cast<float>(s.layout.minimum) ||
+                                                      v > static_cast<float>(s.layout.maximum));
+    if (!std::isfinite(v) || outside)
+      return Status::Error(ErrorCode::kBadArgument,
+                           fixed ? "safe action value outside its signal"
+                                 : "safe action zero outside its signal (give values)",
+                           s.model_index);
   }
   if (config.send_status) {
     if (!id_is_valid(config.status_id, config.status_extended))
@@ -67,6 +70,9 @@ Status ControlLoop::init(Policy& policy, const can::IoBinding& binding, const Lo
   policy.reset();
   has_policy_action_ = false;
   trigger_missing_ = false;
+  has_miss_event_ = false;
+  pending_misses_ = 0;
+  pending_worst_late_ns_ = 0;
   alive_ = 0;
   timing_started_ = false;
   for (uint32_t i = 0; i < action_dim_; ++i) sent_[i] = 0.0f;
@@ -76,11 +82,15 @@ Status ControlLoop::init(Policy& policy, const can::IoBinding& binding, const Lo
 DrainResult ControlLoop::drain() {
   DrainResult result;
   const uint32_t batch = static_cast<uint32_t>(sizeof rx_ / sizeof rx_[0]);
+  // The bound counts messages read, not data frames: a batch may hold only error frames (the
+  // port keeps those for the bus state), and the data behind them must still be reached.
+  uint32_t read = 0;
   bool more = true;
-  while (more && result.frames < config_.max_drain_frames) {
-    const uint32_t room = config_.max_drain_frames - result.frames;
-    const size_t got = transport_->receive({rx_, room < batch ? room : batch}, &more);
-    if (got == 0) break;
+  while (more && read < config_.max_drain_frames) {
+    const uint32_t room = config_.max_drain_frames - read;
+    const uint32_t asked = room < batch ? room : batch;
+    const size_t got = transport_->receive({rx_, asked}, &more);
+    read += more ? asked : static_cast<uint32_t>(got);
     for (size_t i = 0; i < got; ++i) {
       const ReceivedFrame& in = rx_[i];
       ++stats_.frames_received;
@@ -109,7 +119,7 @@ DrainResult ControlLoop::drain() {
     }
     result.frames += static_cast<uint32_t>(got);
   }
-  if (more && result.frames >= config_.max_drain_frames) ++stats_.drain_bound_hits;
+  if (more) ++stats_.drain_bound_hits;
   return result;
 }
 
@@ -127,9 +137,12 @@ void ControlLoop::run_cycle(int64_t start_ns, int64_t woke_ns) {
   const EcuState before = supervisor_.state();
 
   // Inputs and the bus.
+  const int64_t compute_start = clock_->now_ns();
   const InputVerdict inputs = input_check_.check(slots_, woke_ns);
   uint32_t faults = inputs.faults;
-  if (trigger_missing_) faults |= kFaultStaleInput;
+  // No new observation: nothing to step on (the held one must not enter the window twice).
+  const bool no_trigger = trigger_missing_;
+  if (no_trigger) faults |= kFaultNoTrigger;
   trigger_missing_ = false;
   const TransportHealth health = transport_->health();
   if (health.bus_state >= 3) faults |= kFaultBusOff;
@@ -137,14 +150,13 @@ void ControlLoop::run_cycle(int64_t start_ns, int64_t woke_ns) {
   if (inputs.all_received) stats_.input_age.record(inputs.oldest_age_ns, cycle);
 
   // The policy. Input faults clear the window: history with a hole in it is not history.
-  const int64_t compute_start = clock_->now_ns();
   bool action_ready = false;
   if ((faults & kInputFaults) != 0) {
     if (policy_->steps_since_reset() > 0) {
       policy_->reset();
       ++stats_.policy_resets;
     }
-  } else {
+  } else if (!no_trigger) {
     const Status stepped = policy_->step(slots_.values(), {action_, action_dim_});
     if (stepped.ok()) {
       action_ready = true;
@@ -161,18 +173,13 @@ void ControlLoop::run_cycle(int64_t start_ns, int64_t woke_ns) {
   if (ready_ns > start_ns + config_.deadline_ns) {
     faults |= kFaultDeadlineMissed;
     ++stats_.deadline_misses;
-    LoopEvent miss;
-    miss.kind = LoopEventKind::kDeadlineMiss;
-    miss.from = miss.to = before;
-    miss.cycle = cycle;
-    miss.time_ns = start_ns;
-    miss.value = ready_ns - (start_ns + config_.deadline_ns);
-    emit(miss);
+    note_miss(cycle, start_ns, ready_ns - (start_ns + config_.deadline_ns));
   }
 
   const SupervisorDecision decision =
       supervisor_.on_cycle({faults, inputs.all_received, window_full});
-  if ((faults & kFaultStaleInput) != 0) ++stats_.stale_cycles;
+  // Inputs that never arrived are INIT's condition, not staleness.
+  if ((faults & kFaultStaleInput) != 0 && before != EcuState::kInit) ++stats_.stale_cycles;
   if ((faults & kFaultInvalidInput) != 0) ++stats_.invalid_input_cycles;
   if ((faults & kFaultE2e) != 0) ++stats_.e2e_fault_cycles;
   if ((faults & kFaultBusOff) != 0) ++stats_.bus_off_cycles;
@@ -258,14 +265,40 @@ void ControlLoop::note_skipped_periods(uint64_t skipped, int64_t now_ns) {
 }
 
 void ControlLoop::send_final_safe_action() {
+  supervisor_.stop();
   send_status();
   fill_safe_action(config_.safe_action, {last_policy_, has_policy_action_ ? action_dim_ : 0u},
                    {safe_, action_dim_});
   send_action({safe_, action_dim_});
 }
 
+void ControlLoop::begin(int64_t start_ns) {
+  timing_started_ = false;
+  account_time(start_ns);
+}
+
 void ControlLoop::finish(int64_t end_ns) {
   account_time(end_ns);
+}
+
+void ControlLoop::note_miss(uint64_t cycle, int64_t start_ns, int64_t late_ns) {
+  // One event per kMissEventCycles cycles at most, carrying how many misses it stands for: a
+  // storm of misses must not crowd the state changes out of the ring.
+  ++pending_misses_;
+  if (late_ns > pending_worst_late_ns_) pending_worst_late_ns_ = late_ns;
+  if (has_miss_event_ && cycle - last_miss_event_cycle_ < kMissEventCycles) return;
+  LoopEvent miss;
+  miss.kind = LoopEventKind::kDeadlineMiss;
+  miss.from = miss.to = supervisor_.state();
+  miss.cycle = cycle;
+  miss.time_ns = start_ns;
+  miss.value = pending_worst_late_ns_;
+  miss.count = pending_misses_;
+  emit(miss);
+  has_miss_event_ = true;
+  last_miss_event_cycle_ = cycle;
+  pending_misses_ = 0;
+  pending_worst_late_ns_ = 0;
 }
 
 void ControlLoop::emit(const LoopEvent& event) {

@@ -49,19 +49,22 @@ class ControlLoop {
   void run_cycle(int64_t start_ns, int64_t woke_ns);
   // Periodic mode: the grid points an overrun made the port skip.
   void note_skipped_periods(uint64_t skipped, int64_t now_ns);
-  // Trigger mode: the cycle about to run had no trigger within the period. That cycle counts its
-  // input as stale (the trigger is the input that did not come): safe action, window reset, so
-  // a held observation never enters the window twice.
+  // Trigger mode: the cycle about to run had no trigger within the period. That cycle sends the
+  // safe action and does not step (a held observation must not enter the window twice), but
+  // keeps state and window: only the inputs' own timeouts make them stale.
   void note_timeout_cycle() {
     ++stats_.timeout_cycles;
     trigger_missing_ = true;
   }
   // Shutdown: the status frame, then the safe action, the last frames this loop sends.
   void send_final_safe_action();
+  // Opens the time-in-state accounting at the driver's start (INIT counts from there).
+  void begin(int64_t start_ns);
   // Closes the time-in-state accounting at end_ns.
   void finish(int64_t end_ns);
 
   EcuState state() const { return supervisor_.state(); }
+  const LoopConfig& config() const { return config_; }
   const LoopStatistics& statistics() const { return stats_; }
   const InputCheck& input_check() const { return input_check_; }
   // The action of the last cycle (policy or safe), action_dim values.
@@ -74,6 +77,9 @@ class ControlLoop {
   void send_status();
   void emit(const LoopEvent& event);
   void account_time(int64_t now_ns);
+  void note_miss(uint64_t cycle, int64_t start_ns, int64_t late_ns);
+
+  static constexpr uint64_t kMissEventCycles = 64;
 
   Policy* policy_ = nullptr;
   const can::IoBinding* binding_ = nullptr;
@@ -98,6 +104,10 @@ class ControlLoop {
   float last_policy_[blob::kMaxIoSignals] = {};
   bool has_policy_action_ = false;
   bool trigger_missing_ = false;
+  bool has_miss_event_ = false;
+  uint64_t last_miss_event_cycle_ = 0;
+  uint64_t pending_misses_ = 0;
+  int64_t pending_worst_late_ns_ = 0;
   uint8_t alive_ = 0;
   int64_t last_time_ns_ = 0;
   bool timing_started_ = false;

@@ -12,6 +12,8 @@ const char* ecu_state_name(EcuState state) {
       return "RUN";
     case EcuState::kDegraded:
       return "DEGRADED";
+    case EcuState::kStopped:
+      return "STOPPED";
   }
   return "UNKNOWN";
 }
@@ -34,6 +36,8 @@ const char* fault_bit_name(uint32_t bit) {
       return "non-finite output";
     case kFaultDeadlineMissed:
       return "deadline missed";
+    case kFaultNoTrigger:
+      return "no trigger frame in the period";
     default:
       return "";
   }

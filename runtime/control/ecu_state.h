@@ -12,10 +12,11 @@ enum class EcuState : uint8_t {
   kWarmup = 1,    // inputs good, observation window filling: safe action
   kRun = 2,       // the policy's action goes out
   kDegraded = 3,  // a fault, or recovering from one: safe action
+  kStopped = 4,   // stopping on a signal: the status frame before the last safe action
 };
-constexpr uint32_t kEcuStateCount = 4;
+constexpr uint32_t kEcuStateCount = 5;
 
-const char* ecu_state_name(EcuState state);  // "INIT", "WARMUP", "RUN", "DEGRADED"
+const char* ecu_state_name(EcuState state);  // "INIT", "WARMUP", "RUN", "DEGRADED", "STOPPED"
 
 // What made a cycle not good; a cycle may have several (a bit set).
 enum FaultBit : uint32_t {
@@ -27,8 +28,12 @@ enum FaultBit : uint32_t {
   kFaultDeadlineStreak = 1u << 5,   // miss_limit deadline misses in a row
   kFaultNonFiniteOutput = 1u << 6,  // the policy produced NaN or infinity
   kFaultDeadlineMissed = 1u << 7,   // this cycle's action was not ready by its deadline
+  kFaultNoTrigger = 1u << 8,        // trigger mode: the period passed without a trigger frame
 };
-constexpr uint32_t kFaultBitCount = 8;
+constexpr uint32_t kFaultBitCount = 9;
+
+// Faults that cost one cycle its action but not the state: the next cycle may be fine.
+constexpr uint32_t kCycleOnlyFaults = kFaultDeadlineMissed | kFaultNoTrigger;
 
 // Faults that make the observation window untrustworthy: the loop resets the policy on them.
 constexpr uint32_t kInputFaults = kFaultStaleInput | kFaultE2e | kFaultInvalidInput;

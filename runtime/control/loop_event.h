@@ -9,7 +9,7 @@ namespace flipnet::control {
 
 enum class LoopEventKind : uint8_t {
   kStateChange,     // from -> to, with the faults of the cycle that caused it
-  kDeadlineMiss,    // value: how late the action was ready, ns past the deadline
+  kDeadlineMiss,    // count: misses since the last such event; value: the worst, ns late
   kSkippedPeriods,  // value: grid points skipped after an overrun
 };
 
@@ -22,6 +22,7 @@ struct LoopEvent {
   uint64_t cycle = 0;
   int64_t time_ns = 0;  // the cycle's start, on the loop's clock
   int64_t value = 0;
+  uint64_t count = 0;
 };
 
 }  // namespace flipnet::control

@@ -28,7 +28,7 @@ struct LoopStatistics {
   uint64_t deadline_misses = 0;
   uint64_t skipped_periods = 0;  // grid points skipped after overruns (periodic mode)
   uint64_t timeout_cycles = 0;   // trigger mode: cycles run because no trigger came in time
-  uint64_t stale_cycles = 0;     // cycles with an input older than its timeout
+  uint64_t stale_cycles = 0;     // cycles out of INIT with an input older than its timeout
   uint64_t invalid_input_cycles = 0;
   uint64_t e2e_fault_cycles = 0;
   uint64_t non_finite_outputs = 0;
@@ -52,9 +52,10 @@ struct LoopStatistics {
   StateTransition transitions[kKeptTransitions] = {};  // the first kKeptTransitions
 
   LatencyHistogram wake_latency;  // woke - scheduled (periodic) or - trigger arrival
-  LatencyHistogram compute_time;  // decode, policy step and encode
+  LatencyHistogram compute_time;  // input check and policy step (decoding is in the drain;
+                                  // encoding and sending follow the deadline check)
   LatencyHistogram cycle_time;    // woke to the last frame sent
-  LatencyHistogram input_age;     // cycle start - arrival of the oldest input used
+  LatencyHistogram input_age;     // wake-up - arrival of the oldest input used
 
   void init();  // zeroes every counter, sets the histogram bins (1 us; input age 10 us)
 };

@@ -20,8 +20,8 @@ SupervisorDecision Supervisor::on_cycle(const CycleObservation& cycle) {
 
   good_streak_ = faults == 0 ? good_streak_ + 1 : 0;
   const bool good = faults == 0 && cycle.window_full;
-  // A lone miss costs this cycle its action, not the state: the next cycle may be on time.
-  const uint32_t state_faults = faults & ~static_cast<uint32_t>(kFaultDeadlineMissed);
+  // A lone miss or a late trigger costs this cycle its action, not the state.
+  const uint32_t state_faults = faults & ~kCycleOnlyFaults;
 
   switch (state_) {
     case EcuState::kInit:
@@ -46,6 +46,8 @@ SupervisorDecision Supervisor::on_cycle(const CycleObservation& cycle) {
       break;
     case EcuState::kDegraded:
       if (good && good_streak_ >= config_.recover_cycles) state_ = EcuState::kRun;
+      break;
+    case EcuState::kStopped:
       break;
   }
   decision.state = state_;

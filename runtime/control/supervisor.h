@@ -3,7 +3,8 @@
 // in and whether the policy's action may go out. Rules (docs/ecu.md, "States"):
 //   INIT      -> WARMUP   once every input has been received (and the cycle has no other fault)
 //   WARMUP    -> RUN      the window is full and the cycle is good
-//   any       -> DEGRADED a fault (a single deadline miss is not one; miss_limit in a row is)
+//   any       -> DEGRADED a fault (a single deadline miss or late trigger is not one;
+//                         miss_limit misses in a row are)
 //   DEGRADED  -> RUN      after recover_cycles fault-free cycles in a row, the window full
 // A good cycle: no fault bit (deadline met included) and the window full. Recovering from an
 // input fault (which resets the window) so takes max(recover_cycles, obs_len) cycles.
@@ -36,6 +37,8 @@ class Supervisor {
  public:
   void init(const SupervisorConfig& config);
   SupervisorDecision on_cycle(const CycleObservation& cycle);
+  // Shutdown: no cycle follows; the state stays STOPPED.
+  void stop() { state_ = EcuState::kStopped; }
 
   EcuState state() const { return state_; }
   uint32_t good_streak() const { return good_streak_; }

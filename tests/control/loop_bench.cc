@@ -31,6 +31,11 @@ const blob::SignalRecord& first_signal_named(const can::IoBinding& b, const char
 }  // namespace
 
 size_t FakeBus::receive(Span<ReceivedFrame> out, bool* more) {
+  if (error_batches > 0) {  // the port keeps error frames for the bus state: no data, more waits
+    --error_batches;
+    *more = true;
+    return 0;
+  }
   size_t n = 0;
   while (n < out.size && !inbox.empty()) {
     out[n++] = inbox.front();

@@ -24,6 +24,7 @@ class FakeBus final : public CanTransport {
   TransportHealth health() const override { return health_; }
 
   std::deque<ReceivedFrame> inbox;
+  int error_batches = 0;  // receive calls still to answer "a full batch, all error frames"
   std::vector<can::CanFrame> sent;
   TransportHealth health_;
   bool drop_sends = false;

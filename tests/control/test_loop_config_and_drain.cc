@@ -89,7 +89,7 @@ TEST_CASE("a frame of a bound id with the wrong length is refused and counted", 
 
 namespace flipnet::control::testing {
 
-TEST_CASE("a trigger timeout cycle counts the input as stale and resets the window",
+TEST_CASE("a trigger timeout cycle sends the safe action and keeps state and window",
           "[loop][drain]") {
   LoopBench bench;
   LoopConfig c = bench.default_config();
@@ -102,15 +102,39 @@ TEST_CASE("a trigger timeout cycle counts the input as stale and resets the wind
     bench.cycle(t);
   }
   REQUIRE(bench.loop->state() == EcuState::kRun);
-  const uint64_t steps = bench.opened.policy.steps_since_reset();
-  REQUIRE(steps == 20);
+  REQUIRE(bench.opened.policy.steps_since_reset() == 20);
+  // One trigger missing (a corrupted frame, a late sensor): this cycle only.
   bench.loop->note_timeout_cycle();
-  const auto frames = bench.cycle(t + 10 * kMs);  // the held values are still fresh
-  CHECK(bench.loop->state() == EcuState::kDegraded);
+  auto frames = bench.cycle(t + 10 * kMs);
+  CHECK(bench.loop->state() == EcuState::kRun);
   CHECK(bench.steer_in(frames) == 0.0);
-  CHECK(bench.opened.policy.steps_since_reset() == 0);
+  CHECK(bench.opened.policy.steps_since_reset() == 20);  // the held value was not stepped on
   CHECK(bench.loop->statistics().timeout_cycles == 1);
-  CHECK(bench.loop->statistics().stale_cycles == 1);
+  CHECK(bench.loop->statistics().stale_cycles == 0);
+  t += 20 * kMs;
+  bench.queue_sensors(0.1, 0.5, t - kMs);
+  frames = bench.cycle(t);
+  CHECK(bench.steer_in(frames) != 0.0);  // the next trigger: the policy again
+  // Silence: timeout cycles until the lateral message's own timeout (30 ms) makes it stale.
+  const int64_t last = t - kMs;
+  while (bench.loop->state() == EcuState::kRun && t < last + kMs * 200) {
+    t += 10 * kMs;
+    bench.loop->note_timeout_cycle();
+    bench.cycle(t);
+  }
+  CHECK(bench.loop->state() == EcuState::kDegraded);
+  CHECK(t - last > 30 * kMs);
+  CHECK(t - last <= 40 * kMs);
+}
+
+TEST_CASE("a batch of error frames does not end the drain before the data behind it",
+          "[loop][drain]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  bench.bus.error_batches = 2;
+  bench.queue_heading(7.0f, kMs);
+  CHECK(bench.loop->drain().frames == 1);
+  CHECK(bench.loop->slots().values()[1] == 7.0f);
 }
 
 }  // namespace flipnet::control::testing

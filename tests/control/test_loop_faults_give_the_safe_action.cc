@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "runtime/control/status_frame.h"
 #include "tests/control/loop_bench.h"
 
 namespace flipnet::control::testing {
@@ -181,7 +182,7 @@ TEST_CASE("hold repeats the last policy action; zero before there is one", "[loo
   CHECK(bench.steer_in(bench.cycle(t)) == last);
 }
 
-TEST_CASE("shutdown sends the status, then the safe action, last", "[loop][safe]") {
+TEST_CASE("shutdown sends the status (STOPPED), then the safe action, last", "[loop][safe]") {
   LoopBench bench;
   REQUIRE(bench.start().ok());
   int64_t t = 0;
@@ -190,7 +191,47 @@ TEST_CASE("shutdown sends the status, then the safe action, last", "[loop][safe]
   bench.loop->send_final_safe_action();
   REQUIRE(bench.bus.sent.size() == before + 2);
   CHECK(bench.bus.sent[before].id == 0x700);
+  StatusReport status;
+  REQUIRE(read_status_frame(bench.bus.sent[before], &status));
+  CHECK(status.state == EcuState::kStopped);
   CHECK(bench.steer_of(bench.bus.sent.back()) == 0.0);
+}
+
+TEST_CASE("a zero or hold safe action is refused when zero lies outside an action's range",
+          "[loop][safe]") {
+  LoopBench bench;
+  // The steering range made [0.5, 1] in place: zero would be clamped into a 0.5 command.
+  for (uint32_t i = 0; i < bench.binding.signal_count; ++i) {
+    if (!bench.binding.is_receive(bench.binding.signals[i].message_index))
+      const_cast<blob::SignalRecord&>(bench.binding.signals[i]).layout.minimum = 0.5;
+  }
+  LoopConfig c = bench.default_config();
+  CHECK(bench.start(c).code == ErrorCode::kBadArgument);
+  c.safe_action.kind = SafeActionKind::kHold;
+  CHECK(bench.start(c).code == ErrorCode::kBadArgument);
+  c.safe_action.kind = SafeActionKind::kFixed;
+  c.safe_action.count = 1;
+  c.safe_action.values[0] = 0.75f;
+  CHECK(bench.start(c).ok());
+}
+
+TEST_CASE("time in each state adds up to the run, INIT counted from the driver's start",
+          "[loop][states]") {
+  LoopBench bench;
+  REQUIRE(bench.start().ok());
+  bench.loop->begin(0);
+  int64_t t = 25 * kMs;  // the first cycle comes a while after start
+  for (int k = 0; k < 40; ++k, t += 10 * kMs) {
+    if (k > 2) bench.queue_sensors(0.1, 0.5, t - kMs);
+    bench.cycle(t);
+  }
+  bench.loop->finish(t);
+  const LoopStatistics& s = bench.loop->statistics();
+  int64_t total = 0;
+  for (int64_t part : s.time_in_state_ns) total += part;
+  CHECK(total == t);
+  CHECK(s.time_in_state_ns[static_cast<int>(EcuState::kInit)] == 25 * kMs + 3 * 10 * kMs);
+  CHECK(s.stale_cycles == 0);  // INIT's missing inputs are not staleness
 }
 
 TEST_CASE("dropped sends are counted and do not stop the loop", "[loop][faults]") {

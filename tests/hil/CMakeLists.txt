@@ -106,6 +106,7 @@ if(TARGET flipnet-ecu AND TARGET flipnet-replay)
     open_loop:ecu_open_loop_actions_equal_replay_step_for_step
     silence:ecu_sensor_silence_gives_the_safe_action_then_run_again
     e2e:ecu_corrupted_and_repeated_e2e_frames_are_ignored_and_counted
+    e2e_triggered:ecu_triggered_rejected_trigger_frames_cost_one_cycle_not_the_state
     flood:ecu_cangen_flood_on_other_ids_leaves_the_period_intact
     link:ecu_interface_down_and_up_degrades_then_recovers
     sigterm:ecu_sigterm_leaves_the_safe_action_last_on_the_bus)

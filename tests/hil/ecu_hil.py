@@ -11,7 +11,9 @@ subprocess. Scenarios (each one CTest entry, docs/ecu.md "HIL tests"):
              flipnet-replay's on the same quantized stream, step for step; WARMUP sends the safe
              action until the window is full; every action frame passes the peer's E2E check
   silence    sensors stop: the safe action within stale-ms plus one period, RUN again after
-  e2e        corrupted and repeated frames are ignored and counted, RUN throughout
+  e2e        corrupted and repeated frames are ignored and counted, RUN throughout; a streak of
+             --e2e-fault-limit rejections is a fault (DEGRADED), then RUN again
+  e2e_triggered  the same with --trigger: a rejected trigger frame starts no cycle
   flood      cangen at full rate on other ids, against a run without it: periods skipped and
              wake latency no worse (within a shared host's noise), RUN throughout, no foreign
              frame in the ECU's socket, no page fault in the loop after warm-up
@@ -131,7 +133,11 @@ class Peer:
 
     def poll(self, timeout):
         """Reads one ECU frame (or none within timeout); returns 'steer', 'status' or None."""
-        msg = self.bus.recv(timeout=timeout)
+        try:
+            msg = self.bus.recv(timeout=timeout)
+        except can.CanError:  # ENETDOWN, once, while the link test has the interface down
+            time.sleep(min(timeout, PERIOD_S))
+            return None
         if msg is None or msg.is_error_frame:
             return None
         data = bytes(msg.data)
@@ -226,9 +232,9 @@ def periodic(extra=()):
             "--stale-ms", str(STALE_MS), "--rt-priority", "80"] + list(extra)
 
 
-def stop_while_driving(ecu, peer):
-    """SIGTERM while the sensors keep coming, so the end of the test is no sensor silence."""
-    ecu.process.send_signal(signal.SIGTERM)
+def stop_while_driving(ecu, peer, sig=signal.SIGTERM):
+    """A stop signal while the sensors keep coming, so the end of the test is no silence."""
+    ecu.process.send_signal(sig)
     end = time.monotonic() + 5
     while ecu.process.poll() is None and time.monotonic() < end:
         peer.drive(0.05)
@@ -278,15 +284,15 @@ def scenario_open_loop(args):
         if steer is None or state != "RUN":
             mismatches += 1
             continue
+        # replay prints the float action exactly (9 digits); both sides scale it in double and
+        # round half away from zero, so the raw values must be equal, not just close.
         want = quantized(max(-1.0, min(1.0, expected[k])), STEER[2])
         worst = max(worst, abs(steer - want))
-        if abs(steer - want) > STEER[2] * 1.01:  # one quantum: float vs double at a .5 boundary
+        if abs(steer - want) > 1e-9:
             mismatches += 1
-    exact = sum(1 for k in range(obs_len - 1, len(rows)) if got[k][0] is not None and
-                abs(got[k][0] - quantized(expected[k], STEER[2])) < 1e-9)
-    check(mismatches == 0, "steps %d-%d: RUN with flipnet-replay's action quantized to 1e-4 "
-          "(worst difference %.2g, %d of %d exact)" % (obs_len - 1, len(rows) - 1, worst, exact,
-                                                      len(rows) - obs_len + 1))
+    check(mismatches == 0, "steps %d-%d: RUN with flipnet-replay's action quantized to 1e-4, "
+          "raw value for raw value (%d of %d differ, worst %.2g)"
+          % (obs_len - 1, len(rows) - 1, mismatches, len(rows) - obs_len + 1, worst))
     frames = peer.steer_frames
     check(all(crc for _, _, _, crc in frames), "all %d action frames pass the peer's E2E CRC check"
           % len(frames))
@@ -339,13 +345,32 @@ def scenario_silence(args):
         check(any("stale input" in f for f in kinds), "DEGRADED for stale input: %s" % kinds)
 
 
-def scenario_e2e(args):
-    ecu = Ecu(args, "e2e", periodic())
+def scenario_e2e(args, triggered=False):
+    name = "e2e_triggered" if triggered else "e2e"
+    # Triggered: a rejected trigger frame starts no cycle; the timeout (3 sensor periods) is
+    # what a lost trigger costs, one safe action, never the state.
+    timing = ["--trigger", "LK_Sensors", "--period-us", "30000", "--deadline-us", "10000",
+              "--miss-limit", "100000", "--rt-priority", "80"] if triggered else periodic()
+    ecu = Ecu(args, name, timing)
     peer = Peer(args.iface)
     peer.wait_for_ecu()
     reached, *_ = peer.drive(5.0, until="RUN")
     check(reached, "RUN within 5 s")
     _, sent, corrupted, repeated = peer.drive(3.0, corrupt_every=10, repeat_every=25)
+    peer.drive(0.1)
+    moves_before_streak = len(peer.status_frames)
+    # Then a streak: --e2e-fault-limit (3) rejected frames in a row are a fault.
+    for _ in range(4):
+        peer.send(0.2, 1.0, corrupt=True)
+        peer.listen(PERIOD_S)
+    # Triggered, the fault shows at the next timeout cycle, up to one timeout later.
+    end = time.monotonic() + 0.5
+    while peer.state != "DEGRADED" and time.monotonic() < end:
+        peer.poll(0.05)
+    streak_degraded = any(state == "DEGRADED" for _, state, _ in peer.status_frames[moves_before_streak:])
+    check(streak_degraded, "4 corrupted frames in a row: DEGRADED")
+    back, *_ = peer.drive(3.0, until="RUN")
+    check(back, "RUN again after good frames")
     peer.drive(0.1)
     code, summary = stop_while_driving(ecu, peer)
     check(peer.send_failures == 0, "every sensor frame was sent (%d failures)" % peer.send_failures)
@@ -358,7 +383,12 @@ def scenario_e2e(args):
     check(peer.status is not None and peer.status[6] == min(255, rejected),
           "the status frame's FLIPNET_E2eRejections says %s" % (peer.status[6] if peer.status else None))
     moves = transitions(summary)
-    check(moves == [("INIT", "WARMUP"), ("WARMUP", "RUN")], "RUN throughout: %s" % moves)
+    check(moves[:2] == [("INIT", "WARMUP"), ("WARMUP", "RUN")] and
+          moves[2:] == [("RUN", "DEGRADED"), ("DEGRADED", "RUN")],
+          "RUN throughout the single rejections, DEGRADED only for the streak: %s" % moves)
+    if summary:
+        faults = [t["faults"] for t in summary["transitions"] if t["to"] == "DEGRADED"]
+        check(faults and "E2E failure" in faults[0], "the streak's fault: %s" % faults)
 
 
 def flood_run(args, name, with_flood):
@@ -371,7 +401,10 @@ def flood_run(args, name, with_flood):
                                   "i", "-p", "1"], stdout=subprocess.DEVNULL,
                                  stderr=subprocess.DEVNULL, preexec_fn=normal_scheduling)
         time.sleep(0.5)
-    ecu = Ecu(args, name, periodic(["--cpu", "0"]))
+    # The default deadline (half the period): misses are counted and judged below, not left
+    # to turn the state (a miss streak would only blur what the flood did to the inputs).
+    ecu = Ecu(args, name, ["--period-us", "10000", "--stale-ms", str(STALE_MS), "--miss-limit",
+                           "100000", "--rt-priority", "80", "--cpu", "0"])
     peer = Peer(args.iface)
     peer.wait_for_ecu()
     reached, *_ = peer.drive(5.0, until="RUN")
@@ -416,13 +449,17 @@ def scenario_flood(args):
               flush=True)
     check(loud["frames"]["not_bound"] == 0 and loud["frames"]["kernel_rx_drops"] == 0,
           "the filters kept the flood out of the ECU's socket: no foreign frame, no drop")
-    # The period is intact when the loop stays on its grid: every grid point of the run was a
-    # cycle or a counted skip (no drift), and the skips stay rare. UML's timer has millisecond
-    # spikes with or without a flood (the wake latencies above), so those are shown, not judged.
-    grid = loud["duration_s"] / PERIOD_S
-    check(abs(loud["cycles"] + loud["skipped_periods"] - grid) <= 2,
-          "on the grid: %d cycles + %d skipped = %.0f periods of 10 ms in %.2f s"
-          % (loud["cycles"], loud["skipped_periods"], grid, loud["duration_s"]))
+    # The period is intact when the flood changes the loop's timing no more than the shared
+    # host's own noise does: the median wake-up the same, the tail within a factor, skips and
+    # misses rare. (UML's timer has millisecond spikes with or without a flood.)
+    qw, lw = quiet["wake_latency"], loud["wake_latency"]
+    check(lw["p50_us"] <= qw["p50_us"] + 200, "median wake latency with the flood %.0f us, "
+          "without %.0f us (+200 us allowed)" % (lw["p50_us"], qw["p50_us"]))
+    check(lw["p99_us"] <= 3 * qw["p99_us"] + 1000, "p99 wake latency with the flood %.0f us, "
+          "without %.0f us (3x + 1 ms allowed)" % (lw["p99_us"], qw["p99_us"]))
+    check(loud["deadline_misses"] <= max(3, 0.01 * loud["cycles"]),
+          "deadline misses with the flood %d of %d cycles (deadline 5 ms)"
+          % (loud["deadline_misses"], loud["cycles"]))
     check(loud["skipped_periods"] <= max(3, 0.01 * loud["cycles"]) and
           loud["skipped_periods"] <= quiet["skipped_periods"] + 3,
           "periods skipped with the flood %d, without %d (at most 1%% of cycles, and 3 more than "
@@ -441,26 +478,35 @@ def scenario_link(args):
     peer.wait_for_ecu()
     reached, *_ = peer.drive(5.0, until="RUN")
     check(reached, "RUN within 5 s")
-    subprocess.run(["ip", "link", "set", args.iface, "down"], check=True)
-    peer.drive(0.3)
-    subprocess.run(["ip", "link", "set", args.iface, "up"], check=True)
+    # `ip` runs beside the peer, which keeps sending: starting a process stalls a UML guest for
+    # tens of ms, and a peer waiting for it would make the inputs stale before the link is down.
+    down = subprocess.Popen(["ip", "link", "set", args.iface, "down"])
+    peer.drive(0.4)
+    check(down.wait() == 0, "ip link set down")
+    up = subprocess.Popen(["ip", "link", "set", args.iface, "up"])
+    peer.drive(0.2)
+    check(up.wait() == 0, "ip link set up")
     peer.state = None
     back, *_ = peer.drive(3.0, until="RUN")
     check(back, "RUN again after the interface came back up")
     peer.drive(0.2)
-    code, summary = stop_while_driving(ecu, peer)
-    check(code == 0, "flipnet-ecu exit status %s (it survived the link going down)" % code)
+    code, summary = stop_while_driving(ecu, peer, signal.SIGINT)
+    check(code == 0, "flipnet-ecu exit status %s after SIGINT (it survived the link going down)" % code)
     moves = transitions(summary)
     check(("RUN", "DEGRADED") in moves and moves[-1] == ("DEGRADED", "RUN"),
           "state history %s" % moves)
     if summary:
+        faults = [f for t in summary["transitions"] if t["to"] == "DEGRADED" for f in t["faults"]]
+        check("link down" in faults, "DEGRADED for the link, not only for the silence it "
+              "causes: %s" % faults)
         frames = summary["frames"]
         check(frames["link_down_events"] >= 1 and frames["link_up_events"] >= 1,
               "link down/up events %d/%d" % (frames["link_down_events"], frames["link_up_events"]))
 
 
 def scenario_sigterm(args):
-    ecu = Ecu(args, "sigterm", periodic(["--safe-action", "0.125"]))
+    # --cpu 7 does not exist in the one-CPU guest: a warning, not a failure.
+    ecu = Ecu(args, "sigterm", periodic(["--safe-action", "0.125", "--cpu", "7"]))
     peer = Peer(args.iface)
     peer.wait_for_ecu()
     reached, *_ = peer.drive(5.0, until="RUN")
@@ -479,12 +525,18 @@ def scenario_sigterm(args):
               "it carries the safe action 0.125 (got %s) with a valid E2E CRC" % steer)
     check(summary is not None and summary["stopped_by"] == "signal", "the summary says stopped by "
           "a signal")
+    with open(ecu.log_path) as f:
+        log = f.read()
+    check("flipnet-ecu: warning: CPU affinity" in log and summary is not None and
+          not summary["realtime"]["pinned"] and summary["realtime"]["warnings"],
+          "an affinity the system refuses is a warning in the log and the summary, and the loop ran")
 
 
 SCENARIOS = {
     "open_loop": scenario_open_loop,
     "silence": scenario_silence,
     "e2e": scenario_e2e,
+    "e2e_triggered": lambda args: scenario_e2e(args, triggered=True),
     "flood": scenario_flood,
     "link": scenario_link,
     "sigterm": scenario_sigterm,

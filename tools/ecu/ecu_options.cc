@@ -110,6 +110,14 @@ control::LoopConfig make_loop_config(const EcuPlan& plan, const can::IoBinding& 
     for (uint32_t i = 0; i < action_dim; ++i)
       config.safe_action.values[i] = static_cast<float>(plan.safe_values[i]);
   }
+  // --stale-ms below a message's cycle time would call every cycle stale: refuse it.
+  for (uint32_t m = 0; m < binding.message_count && plan.stale_ns > 0; ++m) {
+    const uint32_t cycle_ms = binding.messages[m].cycle_time_ms;
+    if (binding.is_receive(m) && cycle_ms > 0 && plan.stale_ns < int64_t{cycle_ms} * 1000000)
+      throw ToolError("--stale-ms " + std::to_string(a.stale_ms) + ": below the cycle time of " +
+                      binding.message_name(m) + " (" + std::to_string(cycle_ms) +
+                      " ms): every cycle would find it stale");
+  }
   if (!a.trigger.empty()) {
     uint32_t m = binding.find_message_by_name(a.trigger.c_str());
     if (m == can::kNoMessage && (a.trigger[0] >= '0' && a.trigger[0] <= '9')) {
@@ -130,8 +138,28 @@ control::LoopConfig make_loop_config(const EcuPlan& plan, const can::IoBinding& 
                       "binding; received: " + known);
     }
     config.trigger_message = m;
+    // The default deadline is half of what separates two cycles: in trigger mode that is the
+    // trigger's own cycle time, not the (longer) timeout.
+    const uint32_t cycle_ms = binding.messages[m].cycle_time_ms;
+    if (a.deadline_us == 0 && cycle_ms > 0 && int64_t{cycle_ms} * 500000 < config.deadline_ns)
+      config.deadline_ns = int64_t{cycle_ms} * 500000;
   }
   return config;
+}
+
+std::vector<std::string> timing_warnings(const EcuPlan& plan, const can::IoBinding& binding,
+                                         const control::LoopConfig& config) {
+  std::vector<std::string> warnings;
+  if (config.trigger_message != can::kNoMessage) {
+    const uint32_t cycle_ms = binding.messages[config.trigger_message].cycle_time_ms;
+    if (cycle_ms > 0 && plan.period_ns < int64_t{cycle_ms} * 1500000)
+      warnings.push_back("--period-us " + std::to_string(plan.arguments.period_us) +
+                         " is the trigger timeout and is shorter than 1.5 x the cycle time of " +
+                         binding.message_name(config.trigger_message) + " (" +
+                         std::to_string(cycle_ms) +
+                         " ms): ordinary jitter will give timeout cycles (safe action)");
+  }
+  return warnings;
 }
 
 }  // namespace flipnet::tools::ecu

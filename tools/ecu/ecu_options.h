@@ -44,6 +44,12 @@ EcuPlan plan_ecu(const EcuArguments& arguments);
 control::LoopConfig make_loop_config(const EcuPlan& plan, const can::IoBinding& binding,
                                      uint32_t action_dim);
 
+// What the blob's cycle times say about the timing flags, as warnings (a loop that starts is
+// better than one that refuses on a guess): --period-us in trigger mode shorter than 1.5 x the
+// trigger message's cycle time, which turns ordinary jitter into timeout cycles.
+std::vector<std::string> timing_warnings(const EcuPlan& plan, const can::IoBinding& binding,
+                                         const control::LoopConfig& config);
+
 // "0x100" or "256": a CAN id; ids above 0x7FF are 29-bit. Throws ToolError naming `flag`.
 uint32_t parse_can_id(const std::string& text, const char* flag, bool* extended);
 

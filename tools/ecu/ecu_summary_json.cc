@@ -47,10 +47,15 @@ std::string summary_json(const EcuRun& run) {
   j["mode"] = a.trigger.empty() ? "periodic" : "triggered";
   if (!a.trigger.empty()) j["trigger"] = a.trigger;
   j["period_us"] = a.period_us;
-  j["deadline_us"] = us(run.plan.deadline_ns);
+  j["deadline_us"] = us(run.loop.config().deadline_ns);
   j["safe_action"] = a.safe_action;
   j["duration_s"] = static_cast<double>(run.driver.end_ns - run.driver.start_ns) * 1e-9;
-  j["stopped_by"] = run.driver.stopped_by_signal ? "signal" : "duration";
+  j["stopped_by"] = run.driver.error != 0          ? "error"
+                    : run.driver.stopped_by_signal ? "signal"
+                                                   : "duration";
+  if (run.driver.error != 0)
+    j["error"] =
+        std::string(run.driver.failed_call) + ": " + linux_port::errno_text(run.driver.error);
   j["final_state"] = control::ecu_state_name(run.loop.state());
   j["cycles"] = s.cycles;
   j["policy_cycles"] = s.policy_cycles;

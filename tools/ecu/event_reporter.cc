@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "ports/linux/monotonic_clock.h"
+#include "ports/linux/stop_signal.h"
 
 namespace flipnet::tools::ecu {
 
@@ -44,7 +45,11 @@ const char* progress_reason(control::EcuState to) {
 void EventReporter::start(int64_t start_ns) {
   start_ns_ = start_ns;
   last_miss_print_ns_ = start_ns;
+  // Stop signals belong to the loop thread: delivered here, they would leave it asleep. The
+  // thread inherits the blocked mask; the caller's is restored at once.
+  linux_port::set_stop_signals_blocked(true);
   thread_ = std::thread([this] { run(); });
+  linux_port::set_stop_signals_blocked(false);
 }
 
 void EventReporter::stop() {
@@ -81,7 +86,7 @@ void EventReporter::print(const control::LoopEvent& event) {
                          : describe_faults(event.faults, event.input, binding_, check_).c_str());
       break;
     case control::LoopEventKind::kDeadlineMiss:
-      ++pending_misses_;
+      pending_misses_ += event.count;
       if (event.value > worst_late_ns_) worst_late_ns_ = event.value;
       break;
     case control::LoopEventKind::kSkippedPeriods:

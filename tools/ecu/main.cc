@@ -73,8 +73,8 @@ void print_banner(const ecu::EcuPlan& plan, const flipnet::Model& model,
                socket.fd_enabled() ? "CAN FD" : "classic CAN",
                socket.link_state() == lp::CanLinkState::kUp ? "" : ", link down",
                a.trigger.empty() ? "period" : "triggered, timeout",
-               static_cast<long long>(a.period_us), static_cast<long long>(plan.deadline_ns / 1000),
-               a.safe_action.c_str());
+               static_cast<long long>(a.period_us),
+               static_cast<long long>(g_loop.config().deadline_ns / 1000), a.safe_action.c_str());
   if (plan.has_status) std::fprintf(stderr, ", status 0x%X", plan.status_id);
   std::fprintf(stderr, "\n");
 }
@@ -118,6 +118,8 @@ int run(const ecu::EcuArguments& arguments) {
   const lp::RealtimeResult realtime = lp::apply_realtime_setup(request);
   for (int i = 0; i < realtime.warning_count; ++i)
     std::fprintf(stderr, "flipnet-ecu: warning: %s\n", realtime.warnings[i]);
+  for (const std::string& warning : ecu::timing_warnings(plan, binding, config))
+    std::fprintf(stderr, "flipnet-ecu: warning: %s\n", warning.c_str());
   if (!a.quiet) print_banner(plan, loaded.model(), socket);
 
   lp::DriverConfig driver;
@@ -137,6 +139,12 @@ int run(const ecu::EcuArguments& arguments) {
   if (!a.stats_json.empty()) {
     flipnet::tools::write_file_atomically(a.stats_json, ecu::summary_json(summary), a.force);
     if (!a.quiet) std::fprintf(stderr, "flipnet-ecu: wrote %s\n", a.stats_json.c_str());
+  }
+  // A loop that stopped on a failed wait stopped controlling: that is an error, not a success.
+  if (result.error != 0) {
+    std::fprintf(stderr, "flipnet-ecu: error: %s failed (%s): the loop stopped; safe action sent\n",
+                 result.failed_call, lp::errno_text(result.error));
+    return 1;
   }
   return 0;
 }

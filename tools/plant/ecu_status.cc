@@ -27,8 +27,8 @@ std::optional<uint32_t> decoded(const std::optional<can::SignalLayout>& layout,
 }  // namespace
 
 std::string ecu_state_name(uint32_t state) {
-  static const char* const kNames[] = {"INIT", "WARMUP", "RUN", "DEGRADED"};
-  return state < 4 ? kNames[state] : "state " + std::to_string(state);
+  static const char* const kNames[] = {"INIT", "WARMUP", "RUN", "DEGRADED", "STOPPED"};
+  return state < 5 ? kNames[state] : "state " + std::to_string(state);
 }
 
 std::string ecu_bus_state_name(uint32_t bus_state) {

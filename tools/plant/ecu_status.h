@@ -1,6 +1,7 @@
 // The ECU's status frame (FLIPNET_Status, sent after the action frames of every cycle), decoded
 // through the DBC's signals. The state values are fixed by flipnet-ecu: 0 INIT, 1 WARMUP, 2 RUN,
-// 3 DEGRADED; only RUN carries the policy's action, the others the safe action.
+// 3 DEGRADED, 4 STOPPED (shutdown); only RUN carries the policy's action, the others the safe
+// action.
 #pragma once
 
 #include <cstdint>
@@ -12,10 +13,10 @@
 
 namespace flipnet::tools::plant {
 
-enum class EcuState : uint8_t { kInit = 0, kWarmup = 1, kRun = 2, kDegraded = 3 };
+enum class EcuState : uint8_t { kInit = 0, kWarmup = 1, kRun = 2, kDegraded = 3, kStopped = 4 };
 
 struct EcuStatus {
-  uint32_t state = 0;  // as sent; EcuState when <= 3
+  uint32_t state = 0;  // as sent; EcuState when <= 4
   // The counters the DBC has signals for (the rest stay empty).
   std::optional<uint32_t> bus_state, alive, deadline_misses, stale_cycles, e2e_rejections, drops;
 
