@@ -18,8 +18,11 @@ if(FLIPNET_WERROR)
   list(APPEND FLIPNET_WARNINGS -Werror)
 endif()
 if(FLIPNET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # No vptr check: it needs RTTI for every polymorphic type, and the runtime and the port are
+  # built without it (-fno-rtti), so a tool deriving from their interfaces would not link.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

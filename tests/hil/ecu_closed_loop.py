@@ -24,7 +24,7 @@ SENSORS = {"lane-keeping": "LK_Sensors", "double-integrator": "DI_Sensors"}
 # The state the run must end near: |e_y| (m) for lane keeping, |p| (m) for the double integrator,
 # after 200 steps from a start of up to 1 m and 2 m away.
 TARGET = {"lane-keeping": ("lateral_offset_m", 0.15), "double-integrator": ("position_m", 0.15)}
-# Relative, per run. Triggered: only quantization separates the two (measured worst 0.11%).
+# Relative, per run. Triggered: only quantization separates the two (measured worst 0.21%).
 # Periodic: a plant answer later than one period makes the ECU hold an observation for a cycle
 # (measured worst 2.1% over 5 runs).
 MARGIN = {"triggered": 0.01, "periodic": 0.05}
