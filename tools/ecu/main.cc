@@ -8,7 +8,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 #include <vector>
 
@@ -23,6 +22,7 @@
 #include "runtime/control/control_loop.h"
 #include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
+#include "tools/common/tool_main.h"
 #include "tools/ecu/ecu_options.h"
 #include "tools/ecu/ecu_summary.h"
 #include "tools/ecu/event_reporter.h"
@@ -191,20 +191,5 @@ int main(int argc, char** argv) {
   app.add_flag("--no-self-test", a.no_self_test, "skip the blob's self-test at start");
   app.add_flag("--force", a.force, "replace an existing --stats-json file");
   app.add_flag("--quiet,-q", a.quiet, "print only errors and warnings");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "flipnet-ecu: error: " << e.what() << " (see --help)\n";
-    return 1;
-  }
-  try {
-    return run(a);
-  } catch (const ToolError& e) {
-    std::cerr << "flipnet-ecu: error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "flipnet-ecu: error: internal: " << e.what() << "\n";
-  }
-  return 1;
+  return flipnet::tools::run_tool("flipnet-ecu", app, argc, argv, [&] { return run(a); });
 }

@@ -5,7 +5,6 @@
 //   flipnet-export --inspect MODEL.flip
 // Every error is printed as "flipnet-export: error: ..." with exit status 1 (docs/exporter.md).
 #include <CLI/CLI.hpp>
-#include <exception>
 #include <iostream>
 #include <map>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
+#include "tools/common/tool_main.h"
 #include "tools/export/activation_names.h"
 #include "tools/export/c_array.h"
 #include "tools/export/checkpoint/file_bytes.h"
@@ -209,22 +209,7 @@ int main(int argc, char** argv) {
                  "MESSAGE:MS: receive staleness limit (repeatable; default 3 cycle times)")
       ->allow_extra_args(false);
   app.set_version_flag("--version", std::string(flipnet::tools::kExporterVersion));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "flipnet-export: error: " << e.what() << " (see --help)\n";
-    return 1;
-  }
-  try {
+  return flipnet::tools::run_tool("flipnet-export", app, argc, argv, [&] {
     return cli.inspect.empty() ? run_export(cli) : run_inspect(cli);
-  } catch (const ToolError& e) {
-    std::cerr << "flipnet-export: error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "flipnet-export: error: internal: " << e.what() << "\n";
-  }
-  return 1;
+  });
 }

@@ -8,11 +8,11 @@
 //     [--csv FILE] [--force] [--quiet]
 // Every error is printed as "flipnet-plant: error: ..." with exit status 1.
 #include <CLI/CLI.hpp>
-#include <exception>
 #include <iostream>
 
 #include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
+#include "tools/common/tool_main.h"
 #include "tools/dbc/dbc_reader.h"
 #include "tools/plant/bus_controller.h"
 #include "tools/plant/plant_plan.h"
@@ -102,20 +102,5 @@ int main(int argc, char** argv) {
   app.add_option("--csv", a.csv, "per-step trace of run 1");
   app.add_flag("--force", a.force, "replace existing output files");
   app.add_flag("--quiet,-q", a.quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "flipnet-plant: error: " << e.what() << " (see --help)\n";
-    return 1;
-  }
-  try {
-    return run(a);
-  } catch (const flipnet::tools::ToolError& e) {
-    std::cerr << "flipnet-plant: error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "flipnet-plant: error: internal: " << e.what() << "\n";
-  }
-  return 1;
+  return flipnet::tools::run_tool("flipnet-plant", app, argc, argv, [&] { return run(a); });
 }

@@ -7,11 +7,11 @@
 // Every error is printed as "flipnet-sim: error: ..." with exit status 1.
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 
 #include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
+#include "tools/common/tool_main.h"
 #include "tools/sim/experiment.h"
 #include "tools/sim/plant_catalog.h"
 #include "tools/sim/report_json.h"
@@ -77,20 +77,5 @@ int main(int argc, char** argv) {
   app.add_option("--json", a.json, "every figure, per level and per run");
   app.add_flag("--force", a.force, "replace existing output files");
   app.add_flag("--quiet,-q", a.quiet, "print nothing but errors");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "flipnet-sim: error: " << e.what() << " (see --help)\n";
-    return 1;
-  }
-  try {
-    return run(a);
-  } catch (const flipnet::tools::ToolError& e) {
-    std::cerr << "flipnet-sim: error: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "flipnet-sim: error: internal: " << e.what() << "\n";
-  }
-  return 1;
+  return flipnet::tools::run_tool("flipnet-sim", app, argc, argv, [&] { return run(a); });
 }
