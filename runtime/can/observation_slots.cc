@@ -29,10 +29,12 @@ void ObservationSlots::reset() {
   }
 }
 
-FrameVerdict ObservationSlots::accept(const CanFrame& frame, int64_t now_ns) {
+FrameVerdict ObservationSlots::accept(const CanFrame& frame, int64_t now_ns, uint32_t* matched) {
+  if (matched != nullptr) *matched = kNoMessage;
   if (binding_ == nullptr) return FrameVerdict::kNotBound;
   const uint32_t m = binding_->find_message(frame.id, frame.extended != 0);
   if (m == kNoMessage || !binding_->is_receive(m)) return FrameVerdict::kNotBound;
+  if (matched != nullptr) *matched = m;
   const blob::MessageRecord& message = binding_->messages[m];
   if (frame.fd != message.fd || frame.length != message.length) return FrameVerdict::kWrongFormat;
   const ByteSpan payload = payload_of(frame);

@@ -30,7 +30,9 @@ class ObservationSlots {
   // Forgets every value, receive time and E2E counter (AUTOSAR CheckInit).
   void reset();
 
-  FrameVerdict accept(const CanFrame& frame, int64_t now_ns);
+  // `matched`, if given, gets the bound message the frame matched (kNoMessage when kNotBound),
+  // so a caller never repeats the lookup.
+  FrameVerdict accept(const CanFrame& frame, int64_t now_ns, uint32_t* matched = nullptr);
 
   // A slot is fresh once a frame filled it and for timeout_ms after (now_ns - received <=
   // timeout; a clock reading before the receive time counts as fresh).

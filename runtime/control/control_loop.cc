@@ -94,8 +94,8 @@ DrainResult ControlLoop::drain() {
     for (size_t i = 0; i < got; ++i) {
       const ReceivedFrame& in = rx_[i];
       ++stats_.frames_received;
-      const can::FrameVerdict verdict = slots_.accept(in.frame, in.received_ns);
-      const uint32_t m = binding_->find_message(in.frame.id, in.frame.extended != 0);
+      uint32_t m = can::kNoMessage;
+      const can::FrameVerdict verdict = slots_.accept(in.frame, in.received_ns, &m);
       switch (verdict) {
         case can::FrameVerdict::kUpdated:
           ++stats_.frames_accepted;
