@@ -1,35 +1,41 @@
 # The shipped reference models (models/manifest.json): each checkpoint exports to exactly the
 # committed blob, which loads, passes its self-test and reproduces the PyTorch actions the
 # training script recorded, through the real command-line tools.
-set(manifest_path ${PROJECT_SOURCE_DIR}/models/manifest.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
-file(READ ${manifest_path} manifest)
-string(JSON model_count LENGTH "${manifest}")
-math(EXPR last "${model_count} - 1")
-foreach(i RANGE ${last})
-  string(JSON task GET "${manifest}" ${i} task)
-  string(JSON net GET "${manifest}" ${i} net)
-  set(folder models/${task})
-  string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
-  set(args "")
-  math(EXPR last_arg "${arg_count} - 1")
-  foreach(a RANGE ${last_arg})
-    string(JSON value GET "${manifest}" ${i} export_args ${a})
-    list(APPEND args "${value}")
+function(add_model_tests manifest_path)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+  file(READ ${manifest_path} manifest)
+  string(JSON model_count LENGTH "${manifest}")
+  math(EXPR last "${model_count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON task GET "${manifest}" ${i} task)
+    string(JSON net GET "${manifest}" ${i} net)
+    set(folder models/${task})
+    string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
+    set(args "")
+    math(EXPR last_arg "${arg_count} - 1")
+    foreach(a RANGE ${last_arg})
+      string(JSON value GET "${manifest}" ${i} export_args ${a})
+      list(APPEND args "${value}")
+    endforeach()
+    string(REPLACE ";" "|" args_joined "${args}")
+    add_test(NAME models.${task}.${net}
+      COMMAND ${CMAKE_COMMAND}
+        -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
+        -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${task} -DNAME=${net}
+        -DCHECKPOINT=${folder}/${net}.pt "-DARGS=${args_joined}"
+        -DSHIPPED=${PROJECT_SOURCE_DIR}/${folder}/${net}.flip
+        -DOBSERVATIONS=${folder}/${net}-observations.csv
+        -DEXPECTED=${folder}/${net}-expected-actions.csv -DTOLERANCE=1e-5
+        -P ${PROJECT_SOURCE_DIR}/tests/golden/run_golden_case.cmake)
+    set_tests_properties(models.${task}.${net} PROPERTIES LABELS models)
   endforeach()
-  string(REPLACE ";" "|" args_joined "${args}")
-  add_test(NAME models.${task}.${net}
-    COMMAND ${CMAKE_COMMAND}
-      -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
-      -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${task} -DNAME=${net}
-      -DCHECKPOINT=${folder}/${net}.pt "-DARGS=${args_joined}"
-      -DSHIPPED=${PROJECT_SOURCE_DIR}/${folder}/${net}.flip
-      -DOBSERVATIONS=${folder}/${net}-observations.csv
-      -DEXPECTED=${folder}/${net}-expected-actions.csv -DTOLERANCE=1e-5
-      -P ${PROJECT_SOURCE_DIR}/tests/golden/run_golden_case.cmake)
-  set_tests_properties(models.${task}.${net} PROPERTIES LABELS models)
-endforeach()
+endfunction()
+
+add_model_tests(${PROJECT_SOURCE_DIR}/models/manifest.json)
+# The benchmark models of docs/performance.md (untrained, tools/train/make_benchmark_models.py):
+# the shapes the speed targets are measured on are proven against PyTorch too.
+add_model_tests(${PROJECT_SOURCE_DIR}/models/benchmark/manifest.json)
 
 # What the models are for, as models/README.md states it (the table there gives the figures).
 # Without noise each network must cost at most this multiple of the LQR's.
