@@ -12,6 +12,14 @@ option(FLIPNET_BUILD_TOOLS "Build the host tools (exporter, replay)" ON)
 option(FLIPNET_BUILD_TESTS "Build the tests" ON)
 option(FLIPNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLIPNET_WERROR "Treat warnings as errors" OFF)
+# The microbenchmarks (bench/) are on by default when Google Benchmark (libbenchmark-dev) is there.
+find_package(benchmark QUIET)
+option(FLIPNET_BUILD_BENCH "Build the Google Benchmark microbenchmarks (bench/)" ${benchmark_FOUND})
+option(FLIPNET_KERNEL_DISPATCH
+       "x86-64: also build AVX2 and AVX-512 kernels and pick the widest the CPU runs, at start" ON)
+option(FLIPNET_NATIVE "Build for this machine's CPU (FLIPNET_NATIVE_FLAGS) instead of the portable target" OFF)
+set(FLIPNET_NATIVE_FLAGS "-march=native" CACHE STRING
+    "Target flags of a native build (e.g. -mcpu=cortex-a72 for an Arm ECU)")
 
 set(FLIPNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(FLIPNET_WERROR)
@@ -23,6 +31,12 @@ if(FLIPNET_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(FLIPNET_NATIVE)
+  separate_arguments(native_flags UNIX_COMMAND "${FLIPNET_NATIVE_FLAGS}")
+  add_compile_options(${native_flags})
+  add_compile_definitions(FLIPNET_NATIVE_BUILD)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,4 +55,10 @@ if(FLIPNET_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(FLIPNET_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+elseif(NOT benchmark_FOUND)
+  message(STATUS "flipnet-rt: Google Benchmark (libbenchmark-dev) not found: bench/ is not built")
 endif()

@@ -6,9 +6,15 @@ add_library(flipnet_runtime STATIC
   model.cc
   activation.cc
   dense_layer.cc
+  packed_layer.cc
+  packed_mlp.cc
+  inverse_fft_fold.cc
+  kernels/kernel_set.cc
+  kernels/portable_kernels.cc
   real_fft.cc
   real_fft_direct.cc
   real_fft_bluestein.cc
+  real_fft_factored.cc
   spectral_window.cc
   temporal_window.cc
   input_stage.cc
@@ -26,6 +32,19 @@ add_library(flipnet_runtime STATIC
   can/action_frames.cc
 )
 target_include_directories(flipnet_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+# A portable x86-64 build carries AVX2+FMA and AVX-512 kernels too, in their own file with its own flags,
+# handed out only on CPUs that have them (runtime/kernels/kernel_set.cc). With FLIPNET_NATIVE the
+# whole build targets the machine, and the portable kernels are native already; without
+# FLIPNET_KERNEL_DISPATCH every machine runs the same SSE2 code (and rounds the same way).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND FLIPNET_KERNEL_DISPATCH
+   AND NOT FLIPNET_NATIVE)
+  target_sources(flipnet_runtime PRIVATE kernels/avx2_kernels.cc kernels/avx512_kernels.cc)
+  set_source_files_properties(kernels/avx2_kernels.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
+  set_source_files_properties(kernels/avx512_kernels.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=fast")
+  target_compile_definitions(flipnet_runtime PRIVATE FLIPNET_HAVE_X86_KERNELS)
+endif()
 target_compile_options(flipnet_runtime PRIVATE ${FLIPNET_WARNINGS} -fno-exceptions -fno-rtti)
 # Eigen must never allocate: with EIGEN_NO_MALLOC any Eigen heap call asserts (builds without
 # NDEBUG); the allocation-counting tests prove it in every build.

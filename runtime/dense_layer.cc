@@ -9,20 +9,22 @@ namespace {
 using MatrixView =
     Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 using ConstVector = Eigen::Map<const Eigen::VectorXf>;
-using Vector = Eigen::Map<Eigen::VectorXf>;
+using Vector = Eigen::Map<Eigen::VectorXf>;  // transpose_multiply (LipsNet's Jacobian)
 }  // namespace
 
 void DenseLayer::affine(const float* in, float* pre) const {
-  const MatrixView w(weight, outputs, inputs);
-  Vector out(pre, outputs);
-  // noalias: the product writes straight into `pre`, no temporary, no allocation.
-  out.noalias() = w * ConstVector(in, inputs);
-  out += ConstVector(bias, outputs);
+  const kernels::KernelSet& k = kernels != nullptr ? *kernels : kernels::portable_kernels();
+  k.matrix_vector(weight, bias, outputs, inputs, in, pre);
 }
 
 void DenseLayer::forward(const float* in, float* out) const {
-  affine(in, out);
-  apply_activation(activation, out, outputs);
+  const kernels::KernelSet& k = kernels != nullptr ? *kernels : kernels::portable_kernels();
+  k.matrix_vector(weight, bias, outputs, inputs, in, out);
+  if (activation == blob::Activation::kGelu) {
+    k.gelu(out, outputs);  // vectorized; apply_activation's is the scalar reference
+  } else {
+    apply_activation(activation, out, outputs);
+  }
 }
 
 void DenseLayer::transpose_multiply(const float* row, float* result) const {

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "runtime/blob_format.h"
+#include "runtime/kernels/kernel_set.h"
 
 namespace flipnet {
 
@@ -13,6 +14,9 @@ struct DenseLayer {
   uint32_t inputs = 0;
   uint32_t outputs = 0;
   blob::Activation activation = blob::Activation::kIdentity;
+  // The loops to run it with, set by prepare_model (the fastest this CPU has); null means the
+  // portable set.
+  const kernels::KernelSet* kernels = nullptr;
 
   // pre = W in + b. `in` and `pre` must not overlap.
   void affine(const float* in, float* pre) const;

@@ -139,6 +139,7 @@ Status take_layers(const BlobView& view, TensorClaims* claims, blob::Network net
     layer.inputs = rec.inputs;
     layer.outputs = rec.outputs;
     layer.activation = static_cast<blob::Activation>(rec.activation);
+    layer.kernels = &kernels::best_kernels();
     ++found;
   }
   if (found != count) return Status::Error(ErrorCode::kShapeMismatch, name, found);

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "runtime/input_stage.h"
-#include "runtime/mlp.h"
 
 namespace flipnet {
 namespace {
@@ -36,11 +35,8 @@ void apply_output_map(const Model& m, float* y) {
 }  // namespace
 
 Status Policy::carve(const Model& model, Arena& arena) {
-  const uint32_t widest = model.widest_layer();
   input_ = arena.allocate<float>(model.obs_dim);
   row_ = arena.allocate<float>(model.obs_dim);
-  ping_ = arena.allocate<float>(widest);
-  pong_ = arena.allocate<float>(widest);
   result_ = arena.allocate<float>(model.action_dim);
   switch (model.filter) {
     case blob::FilterKind::kSpectral2d:
@@ -54,6 +50,8 @@ Status Policy::carve(const Model& model, Arena& arena) {
   }
   if (model.architecture == blob::Architecture::kLipsNet) {
     FLIPNET_RETURN_IF_ERROR(lipschitz_.init(model, arena));
+  } else {
+    mlp_.init(model, model.filter == blob::FilterKind::kSpectral2d, arena);
   }
   return Status::Ok();
 }
@@ -104,29 +102,34 @@ Status Policy::step_unchecked(const float* observation, float* action) {
   }
   to_network_input(m, observation, input_);
 
-  const float* features = input_;
+  const bool lipsnet = m.architecture == blob::Architecture::kLipsNet;
+  // The MLP's first layer reads its input buffer; LipsNet's head reads `features`.
+  float* features = lipsnet ? row_ : mlp_.input();
   switch (m.filter) {
     case blob::FilterKind::kSpectral2d:
       normalize_row(m, input_, row_);
       spectral_.push(row_);
-      spectral_.filtered_row(row_);
-      features = row_;
+      if (lipsnet) {
+        spectral_.filtered_row(features);
+      } else {  // the first layer has the inverse FFT folded in
+        spectral_.filtered_spectrum(features);
+      }
       break;
     case blob::FilterKind::kTemporalFir:
       normalize_row(m, input_, row_);
       temporal_.push(row_);
-      temporal_.filtered_row(row_);
-      features = row_;
+      temporal_.filtered_row(features);
       break;
     case blob::FilterKind::kNone:
+      for (uint32_t i = 0; i < m.obs_dim; ++i) features[i] = input_[i];
       break;
   }
   ++steps_;
 
-  if (m.architecture == blob::Architecture::kLipsNet) {
+  if (lipsnet) {
     lipschitz_.evaluate(features, result_);
   } else {
-    const float* y = run_mlp(m.policy_layers, m.policy_layer_count, features, ping_, pong_);
+    const float* y = mlp_.run();
     for (uint32_t i = 0; i < m.action_dim; ++i) result_[i] = y[i];
   }
   apply_output_map(m, result_);

@@ -10,6 +10,7 @@
 #include "runtime/arena.h"
 #include "runtime/lipschitz_head.h"
 #include "runtime/model.h"
+#include "runtime/packed_mlp.h"
 #include "runtime/span.h"
 #include "runtime/spectral_window.h"
 #include "runtime/status.h"
@@ -57,11 +58,10 @@ class Policy {
   const Model* model_ = nullptr;
   SpectralWindow spectral_;
   TemporalWindow temporal_;
-  LipschitzHead lipschitz_;
-  float* input_ = nullptr;  // network input, obs_dim
-  float* row_ = nullptr;    // normalized / filtered row, obs_dim
-  float* ping_ = nullptr;   // MLP scratch, widest layer
-  float* pong_ = nullptr;
+  LipschitzHead lipschitz_;  // LipsNet
+  PackedMlp mlp_;            // every other architecture
+  float* input_ = nullptr;   // network input, obs_dim
+  float* row_ = nullptr;     // normalized / filtered row, obs_dim
   float* result_ = nullptr;  // action before it is known to be finite
   uint64_t steps_ = 0;
 };

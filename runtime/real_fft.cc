@@ -17,6 +17,10 @@
 //                 spans lags [-(n-1), h] and M >= n + h suffices instead of 2n - 1.
 //  kBluesteinHalf n even: chirp-z on the packed complex signal z_j = x_{2j} + i x_{2j+1} of
 //                 length m = n/2 (M >= 2m - 1 = n - 1), then the usual real-FFT split.
+//  kFactoredHalf  n even, m = n/2 = P Q with Q the {2,3,5}-smooth part of m and 7 <= P <= 128:
+//                 the length-m complex DFT as Cooley-Tukey over P x Q, both stages as small DFT
+//                 matrices on the vector kernels (real_fft_factored.cc), then the same split.
+//                 E.g. n = 348: m = 174 = 29 x 6, where Bluestein needs two FFTs of 360.
 // init() estimates the operation count of every valid algorithm and takes the cheapest (see
 // estimated_cost). Bluestein's M is any {2,3,5}-smooth size >= the lag span, not only a power of
 // two: KISS is allocation-free on those too and e.g. n = 349 needs M = 540 instead of 1024.
@@ -28,7 +32,8 @@
 // anyway.
 //
 // Files: this one picks the algorithm, builds the plan and runs the KISS paths;
-// real_fft_direct.cc holds the direct matrix, real_fft_bluestein.cc the chirp-z paths, and
+// real_fft_direct.cc holds the direct matrix, real_fft_bluestein.cc the chirp-z paths,
+// real_fft_factored.cc the factored one, and
 // real_fft_internal.h the helpers they share.
 #include "runtime/real_fft.h"
 
@@ -36,6 +41,7 @@
 #include <kiss_fftr.h>
 
 #include <cmath>
+#include <initializer_list>
 
 #include "runtime/arena.h"
 #include "runtime/real_fft_internal.h"
@@ -52,6 +58,10 @@ constexpr uint32_t kMaxLength = 1u << 20;
 // The direct matrix takes about n^2 bytes; past this it is never the cheapest anyway.
 constexpr uint32_t kMaxDirectLength = 2048;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
+// kFactoredHalf: its P-point stage costs P^2 per row, so a large prime part is Bluestein's.
+constexpr uint32_t kMaxFactoredPart = 128;
+// Rows of the factored matrices are padded to this (the widest vector's lanes).
+constexpr uint32_t kFactoredRowPadding = 16;
 
 // e^{2 pi i num / den} in double, rounded to float; exact at multiples of a quarter turn so that
 // sin(pi) etc. give exact zeros (the Nyquist and DC bins then come out exactly real).
@@ -63,6 +73,22 @@ ComplexFloat unit_root(uint64_t num, uint64_t den) {
   }
   const double angle = kTwoPi * static_cast<double>(num) / static_cast<double>(den);
   return ComplexFloat{static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))};
+}
+
+// The largest {2,3,5}-smooth divisor of size.
+uint32_t smooth_part(uint32_t size) {
+  uint32_t part = 1;
+  for (uint32_t p : {2u, 3u, 5u}) {
+    while (size % p == 0) {
+      size /= p;
+      part *= p;
+    }
+  }
+  return part;
+}
+
+uint32_t padded_row(uint32_t length) {
+  return (length + kFactoredRowPadding - 1) / kFactoredRowPadding * kFactoredRowPadding;
 }
 
 bool is_smooth(uint32_t size) {
@@ -143,6 +169,12 @@ bool RealFft::supports(Algorithm algorithm, uint32_t n) {
       return n >= 2;
     case Algorithm::kBluesteinHalf:
       return n % 2 == 0;
+    case Algorithm::kFactoredHalf: {
+      if (n % 2 != 0) return false;
+      const uint32_t q = smooth_part(n / 2);
+      const uint32_t p = n / 2 / q;
+      return q >= 2 && p >= 7 && p <= kMaxFactoredPart;
+    }
   }
   return false;
 }
@@ -170,9 +202,18 @@ double estimated_cost(int algorithm, uint32_t n) {
       const uint32_t size = bluestein_fft_size(n, false);
       return 2.0 * kiss_fft_cost(size) + 2.0 * size + 95.0;
     }
-    default: {  // kBluesteinHalf
+    case 4: {  // kBluesteinHalf
       const uint32_t size = bluestein_fft_size(n, true);
       return 2.0 * kiss_fft_cost(size) + 2.0 * size + 95.0;
+    }
+    default: {  // kFactoredHalf
+      // 8 flops per complex multiply-add in the two matrix stages and the twiddles, on the
+      // vector kernels, so divided by their lanes; the gather and the split are scalar.
+      const uint32_t q = smooth_part(n / 2);
+      const uint32_t p = n / 2 / q;
+      const double lanes = kernels::best_kernels().lanes;
+      const double matrix = static_cast<double>(q) * padded_row(p) * (p + q + 1);
+      return 8.0 * matrix / lanes + 12.0 * (n / 2) + 95.0;
     }
   }
 }
@@ -192,6 +233,11 @@ struct Layout {
   ComplexFloat* twiddles = nullptr;
   ComplexFloat* work_a = nullptr;
   ComplexFloat* work_b = nullptr;
+  float* dft_p = nullptr;
+  float* dft_q = nullptr;
+  float* stage_twiddles = nullptr;
+  float* stage_a = nullptr;
+  float* stage_b = nullptr;
 };
 
 Layout carve(uint32_t n, int algorithm, Arena& arena) {
@@ -216,11 +262,23 @@ Layout carve(uint32_t n, int algorithm, Arena& arena) {
       l.fft_size = bluestein_fft_size(n, false);
       l.chirp = arena.allocate<ComplexFloat>(n);
       break;
-    default:  // kBluesteinHalf
+    case 4:  // kBluesteinHalf
       l.fft_size = bluestein_fft_size(n, true);
       l.chirp = arena.allocate<ComplexFloat>(h);
       l.twiddles = arena.allocate<ComplexFloat>(h / 2 + 1);
       break;
+    default: {  // kFactoredHalf
+      const uint32_t q = smooth_part(h);
+      const size_t row = padded_row(h / q);
+      l.twiddles = arena.allocate<ComplexFloat>(h / 2 + 1);
+      l.dft_p = arena.allocate<float>(2 * (h / q) * row);
+      l.dft_q = arena.allocate<float>(2 * size_t{q} * q);
+      l.stage_twiddles = arena.allocate<float>(2 * q * row);
+      l.stage_a = arena.allocate<float>(2 * q * row);
+      l.stage_b = arena.allocate<float>(2 * q * row);
+      l.work_a = arena.allocate<ComplexFloat>(h);
+      break;
+    }
   }
   if (l.fft_size != 0) {
     l.forward_plan_bytes = kiss_plan_bytes(l.fft_size);
@@ -331,6 +389,27 @@ Status RealFft::init(uint32_t n, Algorithm algorithm, MutableByteSpan memory) {
                                  static_cast<float>(double{l.work_b[i].im} / size)};
     }
   }
+  if (l.dft_p != nullptr) {
+    // e^{-2 pi i jk / L} = conj(unit_root(jk, L)); rows padded with zeros to padded_row(P).
+    const uint32_t q = smooth_part(h);
+    const uint32_t p = h / q;
+    const uint32_t row = padded_row(p);
+    const auto fill = [](float* matrix, uint32_t rows, uint32_t cols, uint32_t stride,
+                         uint32_t length) {
+      float* imaginary = matrix + size_t{rows} * stride;
+      for (uint32_t r = 0; r < rows; ++r) {
+        for (uint32_t c = 0; c < stride; ++c) {
+          const ComplexFloat w = c < cols ? unit_root(uint64_t{r} * c, length) : ComplexFloat{0, 0};
+          matrix[size_t{r} * stride + c] = w.re;
+          imaginary[size_t{r} * stride + c] = -w.im;
+        }
+      }
+    };
+    fill(l.dft_p, p, p, row, p);           // [n1][k1]: e^{-2 pi i n1 k1 / P}
+    fill(l.dft_q, q, q, q, q);             // [k2][n2]: e^{-2 pi i n2 k2 / Q}
+    fill(l.stage_twiddles, q, p, row, h);  // [n2][k1]: e^{-2 pi i n2 k1 / m}
+    for (size_t i = 0; i < 2 * size_t{q} * row; ++i) l.stage_a[i] = l.stage_b[i] = 0.0f;
+  }
   if (l.twiddles != nullptr) {
     for (uint32_t k = 0; k <= h / 2; ++k) {
       // -i e^{-2 pi i k / n} / 2 = (-sin, -cos) / 2, folding the split's 1/2 and -i.
@@ -350,6 +429,15 @@ Status RealFft::init(uint32_t n, Algorithm algorithm, MutableByteSpan memory) {
   twiddles_ = l.twiddles;
   work_a_ = l.work_a;
   work_b_ = l.work_b;
+  factor_q_ = smooth_part(h == 0 ? 1 : h);
+  factor_p_ = h == 0 ? 0 : h / factor_q_;
+  padded_p_ = padded_row(factor_p_);
+  dft_p_ = l.dft_p;
+  dft_q_ = l.dft_q;
+  stage_twiddles_ = l.stage_twiddles;
+  stage_a_ = l.stage_a;
+  stage_b_ = l.stage_b;
+  kernels_ = &kernels::best_kernels();
   n_ = n;
   return Status::Ok();
 }
@@ -367,6 +455,8 @@ void RealFft::forward(const float* in, ComplexFloat* out) {
       return forward_bluestein_real(in, out);
     case Algorithm::kBluesteinHalf:
       return forward_bluestein_half(in, out);
+    case Algorithm::kFactoredHalf:
+      return forward_factored_half(in, out);
   }
 }
 
@@ -384,6 +474,8 @@ void RealFft::inverse(const ComplexFloat* in, float* out) {
       return inverse_bluestein_real(in, out);
     case Algorithm::kBluesteinHalf:
       return inverse_bluestein_half(in, out);
+    case Algorithm::kFactoredHalf:
+      return inverse_factored_half(in, out);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "runtime/kernels/kernel_set.h"
 #include "runtime/span.h"
 #include "runtime/status.h"
 
@@ -46,8 +47,9 @@ class RealFft {
     kKissComplex,    // kiss_fft of length n, n odd and {2,3,5}-smooth
     kBluesteinReal,  // chirp-z on length n (any n >= 2; the one for odd n)
     kBluesteinHalf,  // chirp-z on the length-n/2 complex transform + real split (even n)
+    kFactoredHalf,   // n/2 = P Q, Q its {2,3,5}-smooth part: P- and Q-point DFT matrices + split
   };
-  static constexpr int kAlgorithmCount = 5;
+  static constexpr int kAlgorithmCount = 6;
   friend struct RealFftTestAccess;  // tests force each algorithm so all of them are covered
 
   static bool supports(Algorithm algorithm, uint32_t n);
@@ -64,6 +66,9 @@ class RealFft {
   void forward_bluestein_half(const float* in, ComplexFloat* out);
   void inverse_bluestein_half(const ComplexFloat* in, float* out);
   void bluestein_convolve(bool mirrored_kernel);
+  void forward_factored_half(const float* in, ComplexFloat* out);
+  void inverse_factored_half(const ComplexFloat* in, float* out);
+  void factored_dft(const ComplexFloat* in, bool conjugate_input, ComplexFloat* out);
 
   // Set by init; all pointers point into the caller's memory.
   uint32_t n_ = 0;  // 0 until init succeeds; forward/inverse then do nothing
@@ -81,9 +86,22 @@ class RealFft {
   const ComplexFloat* chirp_ = nullptr;
   const ComplexFloat* kernel_ = nullptr;
   const ComplexFloat* twiddles_ = nullptr;
-  // Scratch of fft_size_ entries each (kKissComplex, Bluestein).
+  // Scratch of fft_size_ entries each (kKissComplex, Bluestein); work_a_ also kFactoredHalf's
+  // complex spectrum (n/2 entries).
   ComplexFloat* work_a_ = nullptr;
   ComplexFloat* work_b_ = nullptr;
+  // kFactoredHalf (real_fft_factored.cc): n/2 = P Q, matrices split (all real parts, then all
+  // imaginary parts), their rows padded to a multiple of 16: the P-point DFT matrix (P x P'),
+  // the Q-point one (Q x Q), the stage twiddles (Q x P'), and two Q x P' work matrices.
+  uint32_t factor_p_ = 0;
+  uint32_t factor_q_ = 0;
+  uint32_t padded_p_ = 0;
+  const float* dft_p_ = nullptr;
+  const float* dft_q_ = nullptr;
+  const float* stage_twiddles_ = nullptr;
+  float* stage_a_ = nullptr;
+  float* stage_b_ = nullptr;
+  const kernels::KernelSet* kernels_ = nullptr;
 };
 
 }  // namespace flipnet

@@ -9,6 +9,7 @@ packages=(
   build-essential cmake pkg-config git clang-format
   libeigen3-dev libkissfft-dev catch2
   nlohmann-json3-dev libcli11-dev libzip-dev zipcmp zipmerge ziptool libssl-dev
+  libbenchmark-dev
   # The CAN test bench: a real kernel CAN stack in User-Mode Linux, and independent tools on it.
   user-mode-linux kmod iproute2 can-utils python3-can
 )

@@ -4,6 +4,7 @@ add_executable(test_runtime
   test_activation_matches_pytorch_definitions.cc
   test_window_ring_order_and_padding.cc
   test_real_fft.cc
+  test_kernels_match_double_reference.cc
   test_blob_view_rejects_corrupt_blobs.cc
   test_model_rejects_inconsistent_records.cc
 )

@@ -1,0 +1,56 @@
+// DenseLayer::forward for the benchmark models' layer shapes, on a layer as prepare_model sets it
+// up (weights in the blob, the kernels it picks for this CPU), with the identity activation so
+// the figure is the affine product alone (activations: activation_benchmarks.cc).
+// items_per_second counts multiply-adds. Checked once against a double product.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "bench/bench_check.h"
+#include "bench/benchmark_models.h"
+#include "runtime/dense_layer.h"
+
+namespace flipnet::bench {
+namespace {
+
+void BM_DenseForward(benchmark::State& state) {
+  const auto inputs = static_cast<uint32_t>(state.range(0));
+  const auto outputs = static_cast<uint32_t>(state.range(1));
+  BuiltModel& m = built_model("dense_" + std::to_string(inputs) + "x" + std::to_string(outputs),
+                              [=] { return single_layer_spec(inputs, outputs, inputs + outputs); });
+  if (!verified(state, m.error.empty(), m.error)) return;
+  const DenseLayer& layer = m.opened.model.policy_layers[0];
+  const tools::DenseSpec& spec = m.spec.policy[0];
+  const std::vector<float> in = random_rows(1, inputs, inputs);
+  std::vector<float> out(outputs);
+  std::vector<double> expected(outputs);
+  for (uint32_t r = 0; r < outputs; ++r) {
+    double sum = spec.bias[r];
+    for (uint32_t c = 0; c < inputs; ++c) sum += spec.weight[size_t{r} * inputs + c] * in[c];
+    expected[r] = sum;
+  }
+  layer.forward(in.data(), out.data());
+  if (!within_tolerance(state, worst_error(out.data(), expected.data(), outputs), "dense layer"))
+    return;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in.data());
+    layer.forward(in.data(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * int64_t{inputs} * outputs);
+}
+
+BENCHMARK(BM_DenseForward)
+    ->ArgNames({"in", "out"})
+    ->Args({10, 256})
+    ->Args({17, 256})
+    ->Args({348, 256})
+    ->Args({256, 256})
+    ->Args({256, 2})
+    ->Args({256, 6})
+    ->Args({256, 17});
+
+}  // namespace
+}  // namespace flipnet::bench

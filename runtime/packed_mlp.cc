@@ -1,0 +1,64 @@
+#include "runtime/packed_mlp.h"
+
+#include "runtime/inverse_fft_fold.h"
+
+namespace flipnet {
+namespace {
+
+void zero(float* values, uint32_t count) {
+  if (values == nullptr) return;
+  for (uint32_t i = 0; i < count; ++i) values[i] = 0.0f;
+}
+
+}  // namespace
+
+void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
+  const kernels::KernelSet& kernels = *model.policy_layers[0].kernels;
+  count_ = model.policy_layer_count;
+  uint32_t widest = 0;
+  for (uint32_t j = 0; j < count_; ++j) {
+    const DenseLayer& source = model.policy_layers[j];
+    const uint32_t cols = (j == 0 && spectral_input) ? 2 * (model.obs_dim / 2 + 1) : source.inputs;
+    layers_[j].init(source.outputs, cols, source.activation, kernels, arena);
+    widest = layers_[j].padded_rows() > widest ? layers_[j].padded_rows() : widest;
+    widest = layers_[j].padded_cols() > widest ? layers_[j].padded_cols() : widest;
+  }
+  input_ = arena.allocate<float>(layers_[0].padded_cols());
+  ping_ = arena.allocate<float>(widest);
+  pong_ = arena.allocate<float>(widest);
+  // The next layer reads past the real values of these buffers: they must be zero there.
+  zero(input_, layers_[0].padded_cols());
+  zero(ping_, widest);
+  zero(pong_, widest);
+
+  const uint32_t n = model.obs_dim;
+  double* cosines = spectral_input ? arena.allocate<double>(n) : nullptr;
+  double* sines = spectral_input ? arena.allocate<double>(n) : nullptr;
+  float* folded = spectral_input ? arena.allocate<float>(layers_[0].cols()) : nullptr;
+  if (arena.is_measuring() || arena.overflowed()) return;
+
+  if (spectral_input) fill_unit_circle(n, cosines, sines);
+  for (uint32_t j = 0; j < count_; ++j) {
+    const DenseLayer& source = model.policy_layers[j];
+    for (uint32_t r = 0; r < source.outputs; ++r) {
+      const float* row = source.weight + size_t{r} * source.inputs;
+      if (j == 0 && spectral_input) {
+        fold_inverse_fft_row(row, n, cosines, sines, folded);
+        row = folded;
+      }
+      layers_[j].set_row(r, row, source.bias[r]);
+    }
+  }
+}
+
+const float* PackedMlp::run() {
+  const float* current = input_;
+  for (uint32_t j = 0; j < count_; ++j) {
+    float* out = (j % 2 == 0) ? ping_ : pong_;
+    layers_[j].forward(current, out);
+    current = out;
+  }
+  return current;
+}
+
+}  // namespace flipnet
