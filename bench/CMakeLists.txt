@@ -14,6 +14,7 @@ add_executable(flipnet_benchmarks
   filter_benchmarks.cc
   fft_benchmarks.cc
   dense_benchmarks.cc
+  packed_layer_benchmarks.cc
   activation_benchmarks.cc
   lipschitz_benchmarks.cc
   policy_benchmarks.cc

@@ -1,20 +1,30 @@
 #include "runtime/packed_layer.h"
 
+#include <cstdint>
+
 #include "runtime/activation.h"
 
 namespace flipnet {
+namespace {
+constexpr size_t kCacheLine = 64;
+}  // namespace
 
 void PackedLayer::init(uint32_t rows, uint32_t cols, blob::Activation activation,
                        const kernels::KernelSet& kernels, Arena& arena) {
   rows_ = rows;
   cols_ = cols;
-  chunk_ = kernels.lanes;
-  padded_rows_ = (rows + 3) / 4 * 4;
-  padded_cols_ = (cols + 2 * chunk_ - 1) / (2 * chunk_) * (2 * chunk_);
+  lanes_ = kernels.lanes;
+  group_ = kernels.panel_group;
+  padded_rows_ = (rows + lanes_ - 1) / lanes_ * lanes_;
   activation_ = activation;
   kernels_ = &kernels;
-  const size_t count = size_t{padded_rows_} * padded_cols_;
-  panels_ = arena.allocate<float>(count);
+  const size_t count = size_t{padded_rows_} * cols_;
+  // Cache-line aligned, so no vector load of a panel straddles two lines.
+  float* raw = arena.allocate<float>(count + kCacheLine / sizeof(float));
+  panels_ = raw == nullptr
+                ? nullptr
+                : reinterpret_cast<float*>((reinterpret_cast<uintptr_t>(raw) + kCacheLine - 1) &
+                                           ~uintptr_t{kCacheLine - 1});
   bias_ = arena.allocate<float>(padded_rows_);
   if (panels_ == nullptr || bias_ == nullptr) return;  // measuring, or the caller sees overflow
   for (size_t i = 0; i < count; ++i) panels_[i] = 0.0f;
@@ -23,21 +33,20 @@ void PackedLayer::init(uint32_t rows, uint32_t cols, blob::Activation activation
 
 void PackedLayer::set_row(uint32_t r, const float* values, float bias) {
   if (panels_ == nullptr || r >= rows_) return;
-  // Block of four rows, then column chunk pairs of 2 * chunk, inside each pair the four rows'
-  // first chunk and then their second: see panel_matrix_vector_kernel.h.
-  float* block = panels_ + size_t{r / 4 * 4} * padded_cols_;
-  const uint32_t row_in_block = r % 4;
-  for (uint32_t c = 0; c < cols_; ++c) {
-    const uint32_t pair = c / (2 * chunk_);
-    const uint32_t half = (c / chunk_) % 2;
-    const uint32_t lane = c % chunk_;
-    block[size_t{pair} * 8 * chunk_ + (half * 4 + row_in_block) * chunk_ + lane] = values[c];
-  }
+  // Panel r / lanes, in the group of group_ panels that starts at `first`; inside the group,
+  // column c holds each panel's lanes values in turn (panel_matrix_vector_kernel.h).
+  const uint32_t panel_count = padded_rows_ / lanes_;
+  const uint32_t panel = r / lanes_;
+  const uint32_t first = panel / group_ * group_;
+  const uint32_t group = panel_count - first < group_ ? panel_count - first : group_;
+  float* base =
+      panels_ + size_t{first} * lanes_ * cols_ + size_t{panel - first} * lanes_ + r % lanes_;
+  for (uint32_t c = 0; c < cols_; ++c) base[size_t{c} * group * lanes_] = values[c];
   bias_[r] = bias;
 }
 
 void PackedLayer::forward(const float* in, float* out) const {
-  kernels_->panel_matrix_vector(panels_, bias_, padded_rows_, padded_cols_, in, out);
+  kernels_->panel_matrix_vector(panels_, bias_, padded_rows_, cols_, in, out);
   if (activation_ == blob::Activation::kGelu) {
     kernels_->gelu(out, padded_rows_);  // vectorized; apply_activation's is the scalar reference
   } else {

@@ -1,7 +1,7 @@
 // A dense layer with its weights repacked at init, in the policy's arena, into the panel layout
 // of the chosen kernel set (runtime/kernels/panel_matrix_vector_kernel.h), so the step streams
-// them sequentially. It costs a second copy of the weights (docs/performance.md gives the
-// trade); the blob's own row-major weights stay what the model and the Jacobian read.
+// them sequentially and needs no horizontal sums. It costs a second copy of the weights
+// (docs/runtime.md); the blob's own row-major weights stay what the model and the Jacobian read.
 #pragma once
 
 #include <cstddef>
@@ -21,19 +21,18 @@ class PackedLayer {
   // Writes row r (cols values) and its bias.
   void set_row(uint32_t r, const float* values, float bias);
 
-  // out (padded_rows values) = act(W in + b); `in` holds padded_cols values, zero past cols.
-  // Padding rows come out as act(0).
+  // out (padded_rows values) = act(W in + b), `in` of cols values. Padding rows come out as
+  // act(0); the next layer has no columns for them.
   void forward(const float* in, float* out) const;
 
   uint32_t rows() const { return rows_; }
   uint32_t cols() const { return cols_; }
   uint32_t padded_rows() const { return padded_rows_; }
-  uint32_t padded_cols() const { return padded_cols_; }
 
  private:
   float* panels_ = nullptr;
   float* bias_ = nullptr;
-  uint32_t rows_ = 0, cols_ = 0, padded_rows_ = 0, padded_cols_ = 0, chunk_ = 1;
+  uint32_t rows_ = 0, cols_ = 0, padded_rows_ = 0, lanes_ = 1, group_ = 1;
   blob::Activation activation_ = blob::Activation::kIdentity;
   const kernels::KernelSet* kernels_ = nullptr;
 };

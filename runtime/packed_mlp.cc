@@ -21,13 +21,11 @@ void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
     const uint32_t cols = (j == 0 && spectral_input) ? 2 * (model.obs_dim / 2 + 1) : source.inputs;
     layers_[j].init(source.outputs, cols, source.activation, kernels, arena);
     widest = layers_[j].padded_rows() > widest ? layers_[j].padded_rows() : widest;
-    widest = layers_[j].padded_cols() > widest ? layers_[j].padded_cols() : widest;
   }
-  input_ = arena.allocate<float>(layers_[0].padded_cols());
+  input_ = arena.allocate<float>(layers_[0].cols());
   ping_ = arena.allocate<float>(widest);
   pong_ = arena.allocate<float>(widest);
-  // The next layer reads past the real values of these buffers: they must be zero there.
-  zero(input_, layers_[0].padded_cols());
+  zero(input_, layers_[0].cols());
   zero(ping_, widest);
   zero(pong_, widest);
 

@@ -20,7 +20,7 @@ class PackedMlp {
   // floats of the filtered spectrum instead of the filtered row. Measuring arenas only add up.
   void init(const Model& model, bool spectral_input, Arena& arena);
 
-  // The first layer's input: input_width() values to fill, zeros after them (kept zero).
+  // The first layer's input: input_width() values to fill.
   float* input() { return input_; }
   uint32_t input_width() const { return layers_[0].cols(); }
 

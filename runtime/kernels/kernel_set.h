@@ -8,16 +8,17 @@
 namespace flipnet::kernels {
 
 struct KernelSet {
-  const char* name;  // "portable" (SSE2 / NEON / scalar, by the build), "avx2-fma", "avx512",
-                     // "native"
-  uint32_t lanes;    // floats per vector; panels are 2 * lanes columns wide
+  const char* name;      // "portable" (SSE2 / NEON / scalar, by the build), "avx2-fma", "avx512",
+                         // "native"
+  uint32_t lanes;        // floats per vector: the rows of one weight panel
+  uint32_t panel_group;  // panels interleaved column by column (panel_matrix_vector_kernel.h)
   // y = W x + b, W row-major rows x cols. `x` and `y` must not overlap.
   void (*matrix_vector)(const float* weight, const float* bias, uint32_t rows, uint32_t cols,
                         const float* x, float* y);
-  // The same on panel-packed weights (runtime/packed_layer.h): padded_rows a multiple of 4,
-  // padded_cols of 2 * lanes, x zero past the real columns.
+  // The same on panel-packed weights (runtime/packed_layer.h): padded_rows a multiple of
+  // lanes, `bias` and `y` padded_rows long.
   void (*panel_matrix_vector)(const float* panels, const float* bias, uint32_t padded_rows,
-                              uint32_t padded_cols, const float* x, float* y);
+                              uint32_t cols, const float* x, float* y);
   // sum += a * g, complex, split into real and imaginary arrays of `count` values.
   void (*complex_multiply_add)(const float* a_re, const float* a_im, const float* g_re,
                                const float* g_im, uint32_t count, float* sum_re, float* sum_im);

@@ -17,6 +17,7 @@ namespace flipnet::kernels::FLIPNET_KERNEL_NAMESPACE {
 constexpr KernelSet make_kernel_set(const char* name) {
   return KernelSet{name,
                    kLanes,
+                   kGroup,
                    &matrix_vector,
                    &panel_matrix_vector,
                    &complex_multiply_add,

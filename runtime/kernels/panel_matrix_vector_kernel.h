@@ -1,9 +1,10 @@
-// y = W x + b for W repacked into panels (runtime/packed_layer.h): for each block of four rows,
-// for each pair of column chunks of kLanes, the four rows' first chunk then their second chunk.
-// The step then reads the weights as one sequential stream, which the prefetchers keep up with
-// (the row-major kernel reads four streams at once and is 25-50 % slower from L2). Rows and
-// columns are zero-padded: rows to a multiple of 4, columns to a multiple of 2 * kLanes, and `x`
-// must hold padded_cols values with zeros past the real ones. Include after simd_vector.h.
+// y = W x + b for W repacked into row panels (runtime/packed_layer.h): kLanes consecutive rows
+// form a panel, stored column by column, so one vector holds column c of kLanes rows and the
+// product is a sum of (column vector) x (broadcast x[c]): no horizontal sums, which cost more
+// than the multiply-adds on narrow layers. Up to kGroup panels are interleaved column by column,
+// so the step streams the weights in one sequential pass with kGroup independent accumulators.
+// Rows are zero-padded to a multiple of kLanes; `y` receives padded_rows values. Include after
+// simd_vector.h.
 #pragma once
 
 #include <cstddef>
@@ -11,28 +12,76 @@
 
 namespace flipnet::kernels::FLIPNET_KERNEL_NAMESPACE {
 
-inline void panel_matrix_vector(const float* panels, const float* bias, uint32_t padded_rows,
-                                uint32_t padded_cols, const float* x, float* y) {
-  const float* p = panels;
-  for (uint32_t r = 0; r < padded_rows; r += 4) {
-    FloatVector a0 = {}, a1 = {}, a2 = {}, a3 = {};
-    FloatVector b0 = {}, b1 = {}, b2 = {}, b3 = {};
-    for (uint32_t c = 0; c < padded_cols; c += 2 * kLanes, p += 8 * kLanes) {
-      const FloatVector x0 = load(x + c);
-      const FloatVector x1 = load(x + c + kLanes);
-      a0 += load(p) * x0;
-      a1 += load(p + kLanes) * x0;
-      a2 += load(p + 2 * kLanes) * x0;
-      a3 += load(p + 3 * kLanes) * x0;
-      b0 += load(p + 4 * kLanes) * x1;
-      b1 += load(p + 5 * kLanes) * x1;
-      b2 += load(p + 6 * kLanes) * x1;
-      b3 += load(p + 7 * kLanes) * x1;
+// 256 bytes of weights per column step measured fastest on Zen 5 for AVX2 (8 x 32 B) and
+// AVX-512 (4 x 64 B); SSE2 stays at 8, past which its 16 registers spill (docs/performance.md).
+constexpr uint32_t kGroup = kLanes >= 16 ? 4 : 8;
+
+// G panels; a group of fewer than 4 also splits the columns over U accumulator sets, so at least
+// four independent multiply-add chains run (an output layer of a few rows is one panel).
+template <uint32_t G>
+inline void panel_group(const float* p, const float* bias, uint32_t cols, const float* x,
+                        float* y) {
+  constexpr uint32_t U = G >= 4 ? 1 : 4 / G;
+  FloatVector acc[U][G] = {};
+#pragma GCC unroll 8
+  for (uint32_t i = 0; i < G; ++i) acc[0][i] = load(bias + i * kLanes);
+  uint32_t c = 0;
+  for (; c + U <= cols; c += U, p += U * G * kLanes) {
+#pragma GCC unroll 4
+    for (uint32_t u = 0; u < U; ++u) {
+      const FloatVector xc = splat(x[c + u]);
+#pragma GCC unroll 8
+      for (uint32_t i = 0; i < G; ++i) acc[u][i] += load(p + (u * G + i) * kLanes) * xc;
     }
-    y[r] = sum_lanes(a0 + b0) + bias[r];
-    y[r + 1] = sum_lanes(a1 + b1) + bias[r + 1];
-    y[r + 2] = sum_lanes(a2 + b2) + bias[r + 2];
-    y[r + 3] = sum_lanes(a3 + b3) + bias[r + 3];
+  }
+  for (; c < cols; ++c, p += G * kLanes) {
+    const FloatVector xc = splat(x[c]);
+#pragma GCC unroll 8
+    for (uint32_t i = 0; i < G; ++i) acc[0][i] += load(p + i * kLanes) * xc;
+  }
+#pragma GCC unroll 8
+  for (uint32_t i = 0; i < G; ++i) {
+    FloatVector sum = acc[0][i];
+#pragma GCC unroll 4
+    for (uint32_t u = 1; u < U; ++u) sum += acc[u][i];
+    store(y + i * kLanes, sum);
+  }
+}
+
+inline void panel_matrix_vector(const float* panels, const float* bias, uint32_t padded_rows,
+                                uint32_t cols, const float* x, float* y) {
+  const uint32_t panel_count = padded_rows / kLanes;
+  for (uint32_t first = 0; first < panel_count; first += kGroup) {
+    const uint32_t group = panel_count - first < kGroup ? panel_count - first : kGroup;
+    const float* p = panels + size_t{first} * kLanes * cols;
+    const float* b = bias + first * kLanes;
+    float* out = y + first * kLanes;
+    switch (group) {
+      case 1:
+        panel_group<1>(p, b, cols, x, out);
+        break;
+      case 2:
+        panel_group<2>(p, b, cols, x, out);
+        break;
+      case 3:
+        panel_group<3>(p, b, cols, x, out);
+        break;
+      case 4:
+        panel_group<4>(p, b, cols, x, out);
+        break;
+      case 5:
+        panel_group<5>(p, b, cols, x, out);
+        break;
+      case 6:
+        panel_group<6>(p, b, cols, x, out);
+        break;
+      case 7:
+        panel_group<7>(p, b, cols, x, out);
+        break;
+      default:
+        panel_group<kGroup>(p, b, cols, x, out);
+        break;
+    }
   }
 }
 

@@ -91,7 +91,7 @@ TEST_CASE("dense products on row-major and on packed weights match double for ev
         packed.init(rows, cols, flipnet::blob::Activation::kIdentity, *set, arena);
         REQUIRE(!arena.overflowed());
         for (uint32_t r = 0; r < rows; ++r) packed.set_row(r, w.data() + size_t{r} * cols, b[r]);
-        std::vector<float> padded_x(packed.padded_cols(), 0.0f);
+        std::vector<float> padded_x(cols, 0.0f);
         for (uint32_t c = 0; c < cols; ++c) padded_x[c] = x[c];
         std::vector<float> packed_y(packed.padded_rows(), std::numeric_limits<float>::quiet_NaN());
         packed.forward(padded_x.data(), packed_y.data());

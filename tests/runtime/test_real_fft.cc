@@ -37,8 +37,8 @@ using Access = RealFftTestAccess;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kTolerance = 1e-5;
 constexpr int kUseChoice = -1;  // init through the public API
-const char* const kAlgorithmNames[] = {"direct", "kiss-real", "kiss-complex", "bluestein-real",
-                                       "bluestein-half", "factored-half"};
+const char* const kAlgorithmNames[] = {"direct",         "kiss-real",      "kiss-complex",
+                                       "bluestein-real", "bluestein-half", "factored-half"};
 
 // 16-byte aligned bytes followed by a canary, to catch writes past the end.
 class GuardedBuffer {
