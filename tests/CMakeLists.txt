@@ -1,5 +1,6 @@
 add_library(flipnet_allocation_counter STATIC support/allocation_counter.cc)
 target_include_directories(flipnet_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flipnet_allocation_counter PUBLIC flipnet_heap_call_counter)
 
 # Tests find committed fixtures under tests/ and the real-world ones in ../shared/fixtures.
 set(FLIPNET_TEST_DEFINITIONS
@@ -7,7 +8,7 @@ set(FLIPNET_TEST_DEFINITIONS
   FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
 
 add_subdirectory(runtime)
-foreach(dir checkpoint export golden tools models sim dbc can hil plant control ecu)
+foreach(dir checkpoint export golden tools models sim dbc can hil plant control ecu latency)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

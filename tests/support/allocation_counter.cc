@@ -1,110 +1,17 @@
-// Interposes the heap entry points to count allocations. Under AddressSanitizer the sanitizer owns
-// malloc, so its documented allocation hook is used instead of replacing the functions.
+// The tests' allocation counter is the Linux port's heap call counter (ports/linux/
+// heap_call_counter.cc interposes the heap, or uses ASan's hooks), counting allocations only.
 #include "tests/support/allocation_counter.h"
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FLIPNET_UNDER_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define FLIPNET_UNDER_ASAN 1
-#endif
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<size_t> allocations{0};
-
-inline void note_allocation() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
+#include "ports/linux/heap_call_counter.h"
 
 namespace flipnet::testing {
+
 void start_counting_allocations() {
-  allocations.store(0);
-  counting.store(true);
+  linux_port::start_counting_heap_calls();
 }
+
 size_t stop_counting_allocations() {
-  counting.store(false);
-  return allocations.load();
+  return static_cast<size_t>(linux_port::stop_counting_heap_calls().allocations);
 }
+
 }  // namespace flipnet::testing
-
-#ifdef FLIPNET_UNDER_ASAN
-// Declared here rather than from <sanitizer/allocator_interface.h>, which GCC 12 does not ship;
-// both GCC's and clang's ASan runtimes export it.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
-                                                                             size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void on_malloc(const volatile void*, size_t) {
-  note_allocation();
-}
-void on_free(const volatile void*) {}
-const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* __libc_memalign(size_t, size_t);
-void __libc_free(void*);
-
-void* malloc(size_t size) {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(size_t count, size_t size) {
-  note_allocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, size_t size) {
-  note_allocation();
-  return __libc_realloc(pointer, size);
-}
-void* memalign(size_t alignment, size_t size) {
-  note_allocation();
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) {
-  note_allocation();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, size_t alignment, size_t size) {
-  note_allocation();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void free(void* pointer) {
-  __libc_free(pointer);
-}
-}
-
-// operator new goes through malloc in libstdc++, but count it directly too in case it does not.
-void* operator new(size_t size) {
-  void* p = malloc(size);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  free(p);
-}
-void operator delete[](void* p) noexcept {
-  free(p);
-}
-void operator delete(void* p, size_t) noexcept {
-  free(p);
-}
-void operator delete[](void* p, size_t) noexcept {
-  free(p);
-}
-#endif

@@ -1,6 +1,7 @@
 // Counts calls into the heap (malloc, calloc, realloc, aligned allocation, operator new) made by
-// this process while counting is on. Linking tests/support/allocation_counter.cc into a test
-// binary interposes those functions; the counts are how tests prove a code path never allocates.
+// this process while counting is on. Linking flipnet_allocation_counter into a test binary
+// interposes those functions (through ports/linux/heap_call_counter.cc); the counts are how tests
+// prove a code path never allocates.
 #pragma once
 
 #include <cstddef>

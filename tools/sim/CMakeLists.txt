@@ -19,13 +19,12 @@ add_library(flipnet_sim STATIC
   sim_plan.cc
   sim_random.cc
   summary_text.cc
-  svg_plot.cc
   trace_csv.cc
   trace_svg.cc
 )
 target_include_directories(flipnet_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_sim PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_sim PUBLIC flipnet_port_linux Eigen3::Eigen
+target_link_libraries(flipnet_sim PUBLIC flipnet_port_linux flipnet_svg_plot Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(flipnet-sim main.cc)

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "tools/common/svg_plot.h"
 #include "tools/sim/run_metrics.h"
-#include "tools/sim/svg_plot.h"
 
 namespace flipnet::tools::sim {
 namespace {

@@ -1,11 +1,12 @@
-// A minimal hand-written SVG plotting kit for trace_svg: there is no Debian library for writing
-// SVG, and a few elements (rect, line, polyline, circle, text) are all a trace plot needs.
+// A minimal hand-written SVG plotting kit for flipnet-sim's trace and flipnet-latency's figure:
+// there is no Debian library for writing SVG, and a few elements (rect, line, polyline, circle,
+// text) are all these plots need. Standard library only, so the firmware-side tools can use it.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace flipnet::tools::sim {
+namespace flipnet::tools {
 
 // Tick values at a 1, 2 or 5 x 10^k spacing covering [low, high] (widened when empty).
 struct Ticks {
@@ -13,6 +14,7 @@ struct Ticks {
   double high = 1.0;
   double step = 0.1;
   std::vector<double> values;
+  std::vector<std::string> labels;  // one per value to print instead of the value (a log axis)
 };
 Ticks nice_ticks(double low, double high, int target_count = 5);
 
@@ -29,10 +31,11 @@ class PlotArea {
   std::string dots(const std::vector<double>& xs, const std::vector<double>& ys,
                    const std::string& colour) const;
 
- private:
+  // Data to pixel coordinates, for elements drawn by the caller.
   double px(double x) const;
   double py(double y) const;
 
+ private:
   double left_, top_, width_, height_;
   Ticks x_, y_;
 };
@@ -40,4 +43,4 @@ class PlotArea {
 // Text with &, <, > and " replaced by entities.
 std::string xml_escaped(const std::string& text);
 
-}  // namespace flipnet::tools::sim
+}  // namespace flipnet::tools

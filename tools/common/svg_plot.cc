@@ -1,10 +1,10 @@
-#include "tools/sim/svg_plot.h"
+#include "tools/common/svg_plot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace flipnet::tools::sim {
+namespace flipnet::tools {
 namespace {
 
 std::string format(const char* pattern, double a) {
@@ -56,19 +56,25 @@ std::string PlotArea::axes(const std::string& x_label, const std::string& y_labe
   s += "<rect x=\"" + format("%.2f", left_) + "\" y=\"" + format("%.2f", top_) + "\" width=\"" +
        format("%.2f", width_) + "\" height=\"" + format("%.2f", height_) +
        "\" fill=\"none\" stroke=\"#888\"/>\n";
-  for (double v : x_.values) {
+  const bool x_labelled = x_.labels.size() == x_.values.size();
+  for (size_t i = 0; i < x_.values.size(); ++i) {
+    const double v = x_.values[i];
     const std::string x = format("%.2f", px(v));
     s += "<line x1=\"" + x + "\" y1=\"" + format("%.2f", top_) + "\" x2=\"" + x + "\" y2=\"" +
          format("%.2f", top_ + height_) + "\" stroke=\"#eee\"/>\n";
     s += "<text x=\"" + x + "\" y=\"" + format("%.2f", top_ + height_ + 14) +
-         "\" text-anchor=\"middle\">" + tick_label(v, x_.step) + "</text>\n";
+         "\" text-anchor=\"middle\">" +
+         (x_labelled ? xml_escaped(x_.labels[i]) : tick_label(v, x_.step)) + "</text>\n";
   }
-  for (double v : y_.values) {
+  const bool y_labelled = y_.labels.size() == y_.values.size();
+  for (size_t i = 0; i < y_.values.size(); ++i) {
+    const double v = y_.values[i];
     const std::string y = format("%.2f", py(v));
     s += "<line x1=\"" + format("%.2f", left_) + "\" y1=\"" + y + "\" x2=\"" +
          format("%.2f", left_ + width_) + "\" y2=\"" + y + "\" stroke=\"#eee\"/>\n";
     s += "<text x=\"" + format("%.2f", left_ - 6) + "\" y=\"" + format("%.2f", py(v) + 4) +
-         "\" text-anchor=\"end\">" + tick_label(v, y_.step) + "</text>\n";
+         "\" text-anchor=\"end\">" +
+         (y_labelled ? xml_escaped(y_.labels[i]) : tick_label(v, y_.step)) + "</text>\n";
   }
   s += "<text x=\"" + format("%.2f", left_ + width_ / 2) + "\" y=\"" +
        format("%.2f", top_ + height_ + 30) + "\" text-anchor=\"middle\">" + xml_escaped(x_label) +
@@ -118,4 +124,4 @@ std::string xml_escaped(const std::string& text) {
   return out;
 }
 
-}  // namespace flipnet::tools::sim
+}  // namespace flipnet::tools
