@@ -29,10 +29,11 @@ if(FLIPNET_BUILD_TESTS)
   # Every benchmark family still builds its model, passes its check against the reference and
   # runs, for a few iterations: the cheetah shape of the filter families and of the obs_len sweep
   # (obs_len 128 and obs_dim 348 spend seconds in their double-precision self-test), every dense
-  # shape, FFT length, activation and slope, LipsNet and the committed models.
+  # shape, FFT length, activation and slope, each kernel set on a packed layer, LipsNet and the
+  # committed models.
   add_test(NAME bench.each_benchmark_family_checks_its_result_and_runs
     COMMAND flipnet_benchmarks --benchmark_min_time=0.01
-      "--benchmark_filter=obs_dim:17/obs_len:16$|ObsLen/obs_len:16$|BM_RealFft|BM_Dense|BM_Activation|BM_LipsNet|BM_PolicyStep/")
+      "--benchmark_filter=obs_dim:17/obs_len:16$|ObsLen/obs_len:16$|BM_RealFft|BM_Dense|BM_PackedLayer/in:32/|BM_Activation|BM_LipsNet|BM_PolicyStep/")
   set_tests_properties(bench.each_benchmark_family_checks_its_result_and_runs PROPERTIES
     LABELS bench TIMEOUT 120)
 endif()

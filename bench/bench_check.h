@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace flipnet::bench {
 
@@ -24,6 +26,20 @@ double worst_error(const Got* got, const Expected* expected, size_t count) {
     worst = std::isnan(error) ? INFINITY : std::fmax(worst, error);
   }
   return worst;
+}
+
+// W x + b in double for a row-major W (rows x cols): what the dense benchmarks check against.
+template <typename Weights, typename Bias, typename Input>
+std::vector<double> affine_in_double(const Weights& weight, const Bias& bias, uint32_t rows,
+                                     uint32_t cols, const Input& x) {
+  std::vector<double> result(rows);
+  for (uint32_t r = 0; r < rows; ++r) {
+    double sum = bias[r];
+    for (uint32_t c = 0; c < cols; ++c)
+      sum += static_cast<double>(weight[size_t{r} * cols + c]) * static_cast<double>(x[c]);
+    result[r] = sum;
+  }
+  return result;
 }
 
 inline bool finite_and_nonzero(const float* values, size_t count) {

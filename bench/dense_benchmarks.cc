@@ -24,12 +24,8 @@ void BM_DenseForward(benchmark::State& state) {
   const tools::DenseSpec& spec = m.spec.policy[0];
   const std::vector<float> in = random_rows(1, inputs, inputs);
   std::vector<float> out(outputs);
-  std::vector<double> expected(outputs);
-  for (uint32_t r = 0; r < outputs; ++r) {
-    double sum = spec.bias[r];
-    for (uint32_t c = 0; c < inputs; ++c) sum += spec.weight[size_t{r} * inputs + c] * in[c];
-    expected[r] = sum;
-  }
+  const std::vector<double> expected =
+      affine_in_double(spec.weight, spec.bias, outputs, inputs, in);
   layer.forward(in.data(), out.data());
   if (!within_tolerance(state, worst_error(out.data(), expected.data(), outputs), "dense layer"))
     return;

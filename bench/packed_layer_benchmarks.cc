@@ -48,12 +48,7 @@ void BM_PackedLayer(benchmark::State& state) {
   const std::vector<float> x = random_rows(1, inputs, inputs + 1);
   std::memcpy(in.data(), x.data(), inputs * sizeof(float));
   std::vector<float> out(layer.padded_rows());
-  std::vector<double> expected(outputs);
-  for (uint32_t r = 0; r < outputs; ++r) {
-    double sum = bias[r];
-    for (uint32_t c = 0; c < inputs; ++c) sum += double{weight[size_t{r} * inputs + c]} * x[c];
-    expected[r] = sum;
-  }
+  const std::vector<double> expected = affine_in_double(weight, bias, outputs, inputs, x);
   layer.forward(in.data(), out.data());
   if (!within_tolerance(state, worst_error(out.data(), expected.data(), outputs), "packed layer"))
     return;

@@ -13,12 +13,12 @@ using Vector = Eigen::Map<Eigen::VectorXf>;  // transpose_multiply (LipsNet's Ja
 }  // namespace
 
 void DenseLayer::affine(const float* in, float* pre) const {
-  const kernels::KernelSet& k = kernels != nullptr ? *kernels : kernels::portable_kernels();
+  const kernels::KernelSet& k = kernel_set();
   k.matrix_vector(weight, bias, outputs, inputs, in, pre);
 }
 
 void DenseLayer::forward(const float* in, float* out) const {
-  const kernels::KernelSet& k = kernels != nullptr ? *kernels : kernels::portable_kernels();
+  const kernels::KernelSet& k = kernel_set();
   k.matrix_vector(weight, bias, outputs, inputs, in, out);
   if (activation == blob::Activation::kGelu) {
     k.gelu(out, outputs);  // vectorized; apply_activation's is the scalar reference

@@ -18,6 +18,10 @@ struct DenseLayer {
   // portable set.
   const kernels::KernelSet* kernels = nullptr;
 
+  const kernels::KernelSet& kernel_set() const {
+    return kernels != nullptr ? *kernels : kernels::portable_kernels();
+  }
+
   // pre = W in + b. `in` and `pre` must not overlap.
   void affine(const float* in, float* pre) const;
   // out = act(W in + b); `in` and `out` must not overlap.

@@ -13,7 +13,7 @@ void zero(float* values, uint32_t count) {
 }  // namespace
 
 void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
-  const kernels::KernelSet& kernels = *model.policy_layers[0].kernels;
+  const kernels::KernelSet& kernels = model.policy_layers[0].kernel_set();
   count_ = model.policy_layer_count;
   uint32_t widest = 0;
   for (uint32_t j = 0; j < count_; ++j) {

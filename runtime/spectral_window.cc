@@ -20,7 +20,7 @@ void copy(const float* in, uint32_t count, float* out) {
 
 Status SpectralWindow::init(const Model& model, Arena& arena) {
   model_ = &model;
-  kernels_ = model.policy_layers[0].kernels;
+  kernels_ = &model.policy_layers[0].kernel_set();
   bins_ = model.obs_dim / 2 + 1;
   ring_.length = model.obs_len;
   ring_.order = model.window_order;
