@@ -1,5 +1,6 @@
 // A chain of dense layers evaluated through two ping-pong buffers, each as wide as the widest
-// layer, so an MLP of any depth needs 2 * width floats of scratch.
+// layer, so an MLP of any depth needs 2 * width floats of scratch. Layer is DenseLayer (weights
+// in the blob) or PackedLayer (packed in the arena): anything with forward(in, out) const.
 #pragma once
 
 #include <cstdint>
@@ -9,8 +10,9 @@
 namespace flipnet {
 
 // Runs layers[0..count) on `in`; returns the buffer (ping or pong) holding the output.
-inline const float* run_mlp(const DenseLayer* layers, uint32_t count, const float* in, float* ping,
-                            float* pong) {
+template <typename Layer>
+const float* run_mlp(const Layer* layers, uint32_t count, const float* in, float* ping,
+                     float* pong) {
   const float* current = in;
   for (uint32_t j = 0; j < count; ++j) {
     float* out = (j % 2 == 0) ? ping : pong;

@@ -1,16 +1,9 @@
 #include "runtime/packed_mlp.h"
 
 #include "runtime/inverse_fft_fold.h"
+#include "runtime/mlp.h"
 
 namespace flipnet {
-namespace {
-
-void zero(float* values, uint32_t count) {
-  if (values == nullptr) return;
-  for (uint32_t i = 0; i < count; ++i) values[i] = 0.0f;
-}
-
-}  // namespace
 
 void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
   const kernels::KernelSet& kernels = model.policy_layers[0].kernel_set();
@@ -25,9 +18,8 @@ void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
   input_ = arena.allocate<float>(layers_[0].cols());
   ping_ = arena.allocate<float>(widest);
   pong_ = arena.allocate<float>(widest);
-  zero(input_, layers_[0].cols());
-  zero(ping_, widest);
-  zero(pong_, widest);
+  // No zeroing: each step writes the whole input, and each layer all its padded rows, before
+  // the next reads them.
 
   const uint32_t n = model.obs_dim;
   double* cosines = spectral_input ? arena.allocate<double>(n) : nullptr;
@@ -50,13 +42,7 @@ void PackedMlp::init(const Model& model, bool spectral_input, Arena& arena) {
 }
 
 const float* PackedMlp::run() {
-  const float* current = input_;
-  for (uint32_t j = 0; j < count_; ++j) {
-    float* out = (j % 2 == 0) ? ping_ : pong_;
-    layers_[j].forward(current, out);
-    current = out;
-  }
-  return current;
+  return run_mlp(layers_, count_, input_, ping_, pong_);
 }
 
 }  // namespace flipnet
