@@ -8,8 +8,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(FLIPNET_BUILD_TOOLS "Build the host tools (exporter, replay)" ON)
+option(FLIPNET_BUILD_TOOLS "Build the programs: flipnet-ecu, flipnet-replay, flipnet-latency (and the host tools)" ON)
+# The host tools (flipnet-export, flipnet-dbc, flipnet-sim, flipnet-plant) run on the build
+# machine only; a cross build (toolchains/, docs/targets.md) makes the target's programs.
+if(CMAKE_CROSSCOMPILING)
+  set(host_tools_default OFF)
+else()
+  set(host_tools_default ON)
+endif()
+option(FLIPNET_BUILD_HOST_TOOLS "Build the host tools: flipnet-export, flipnet-dbc, flipnet-sim, flipnet-plant"
+       ${host_tools_default})
 option(FLIPNET_BUILD_TESTS "Build the tests" ON)
+option(FLIPNET_STATIC_FIRMWARE
+       "Link flipnet-ecu, flipnet-replay and flipnet-latency with no shared library but the C library (docs/targets.md)"
+       OFF)
 option(FLIPNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLIPNET_WERROR "Treat warnings as errors" OFF)
 # The microbenchmarks (bench/) are on by default when Google Benchmark (libbenchmark-dev) is there.
@@ -22,6 +34,11 @@ set(FLIPNET_NATIVE_FLAGS "-march=native" CACHE STRING
     "Target flags of a native build (e.g. -mcpu=cortex-a72 for an Arm ECU)")
 
 set(FLIPNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+  # GCC notes that passing some structs changed ABI in GCC 7.1; every object here is built by
+  # one compiler, so the note says nothing about this build.
+  list(APPEND FLIPNET_WARNINGS -Wno-psabi)
+endif()
 if(FLIPNET_WERROR)
   list(APPEND FLIPNET_WARNINGS -Werror)
 endif()
@@ -40,16 +57,21 @@ if(FLIPNET_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(kissfft REQUIRED COMPONENTS SHARED float)
+include(cmake/kissfft.cmake)
 
 add_subdirectory(runtime)
 add_subdirectory(ports)
 if(FLIPNET_BUILD_TOOLS)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
-  find_package(libzip REQUIRED)
+  if(FLIPNET_BUILD_HOST_TOOLS OR FLIPNET_BUILD_TESTS)
+    find_package(libzip REQUIRED)  # the checkpoint reader's, and tests/checkpoint's
+  endif()
   add_subdirectory(tools)
 endif()
+include(cmake/target_runner.cmake)
+include(cmake/host_exporter.cmake)
+include(cmake/size_report.cmake)
 if(FLIPNET_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)

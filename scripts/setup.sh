@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
 # Installs everything flipnet-rt needs to build and test on Debian 12, from Debian's archive.
-# Idempotent: packages already present are not fetched again. Usage: scripts/setup.sh [--torch]
-#   --torch  also install python3-torch and python3-canmatrix, needed only to regenerate test
-#            fixtures and models.
+# Idempotent: packages already present are not fetched again.
+# Usage: scripts/setup.sh [--torch] [--target aarch64|armhf]... [--static]
+#   --torch    also install python3-torch and python3-canmatrix, needed only to regenerate test
+#              fixtures and models.
+#   --target   also install a cross build for that ECU target (docs/targets.md): Debian's cross
+#              compiler, qemu-user to run its tests, and the target's libraries through multiarch
+#              (KISS FFT for the runtime; libzip and OpenSSL for the tests that link the exporter).
+#   --static   also fetch Debian's KISS FFT source package, the version installed, which
+#              FLIPNET_STATIC_FIRMWARE compiles in: Debian ships KISS FFT as a shared library
+#              only. It is unpacked, with Debian's patches applied, in $FLIPNET_DEPS_DIR/kissfft
+#              (default /usr/local/src/flipnet-rt/kissfft).
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake pkg-config git clang-format
@@ -13,11 +22,37 @@ packages=(
   # The CAN test bench: a real kernel CAN stack in User-Mode Linux, and independent tools on it.
   user-mode-linux kmod iproute2 can-utils python3-can
 )
-for arg in "$@"; do
-  case "$arg" in
+architectures=()
+static=0
+while [ $# -gt 0 ]; do
+  case "$1" in
     --torch) packages+=(python3-torch python3-canmatrix) ;;
-    *) echo "setup.sh: unknown option '$arg' (known: --torch)" >&2; exit 2 ;;
+    --target)
+      [ $# -ge 2 ] || { echo "setup.sh: --target needs aarch64 or armhf" >&2; exit 2; }
+      case "$2" in
+        aarch64) triple=aarch64-linux-gnu arch=arm64 ;;
+        armhf) triple=arm-linux-gnueabihf arch=armhf ;;
+        *) echo "setup.sh: unknown target '$2' (known: aarch64, armhf)" >&2; exit 2 ;;
+      esac
+      architectures+=("$arch")
+      packages+=("g++-$triple" qemu-user "libkissfft-dev:$arch" "libzip-dev:$arch"
+                 "libssl-dev:$arch")
+      shift ;;
+    --static) static=1 ;;
+    *) echo "setup.sh: unknown option '$1' (known: --torch, --target aarch64|armhf, --static)" >&2
+       exit 2 ;;
   esac
+  shift
+done
+
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+for arch in "${architectures[@]}"; do
+  if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+    echo "setup.sh: adding the $arch architecture (Debian multiarch)"
+    "${sudo_cmd[@]}" dpkg --add-architecture "$arch"
+  fi
 done
 
 missing=()
@@ -26,11 +61,12 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup.sh: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "setup.sh: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "setup.sh: installing ${missing[*]}"
-sudo_cmd=()
-[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+if [ "$static" = 1 ]; then
+  FLIPNET_DEPS_DIR=${FLIPNET_DEPS_DIR:-/usr/local/src/flipnet-rt} "$root/scripts/fetch-kissfft-source.sh"
+fi

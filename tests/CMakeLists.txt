@@ -7,16 +7,23 @@ set(FLIPNET_TEST_DEFINITIONS
   FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
 
-add_subdirectory(runtime)
-foreach(dir checkpoint export golden tools models sim dbc can hil plant control ecu latency)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# A cross build (docs/targets.md) runs what runs on the target, under the emulator: the runtime,
+# the CAN codec, the control loop, the port's host tests, the target's programs and the golden
+# and model cases (blobs from the host's flipnet-export, actions from the target's
+# flipnet-replay). The host tools' own tests, and the HIL bench, run in the host build.
+if(CMAKE_CROSSCOMPILING)
+  set(test_dirs runtime golden tools models can hil control ecu latency targets)
+else()
+  set(test_dirs runtime checkpoint export golden tools models sim dbc can hil plant control ecu latency
+      targets)
+endif()
+foreach(dir ${test_dirs})
+  add_subdirectory(${dir})
 endforeach()
 
 # The committed .clang-format is the style: a file that drifts from it fails this test.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
-if(CLANG_FORMAT)
+if(CLANG_FORMAT AND NOT CMAKE_CROSSCOMPILING)  # the sources are the same on every target
   add_test(NAME style.clang_format
     COMMAND sh -c "git ls-files '*.cc' '*.h' | xargs ${CLANG_FORMAT} --dry-run -Werror"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,17 @@
-# Host tools. A tool folder is built once its CMakeLists.txt exists.
+# The programs. flipnet-replay, flipnet-ecu and flipnet-latency need only the runtime, the Linux
+# port and header-only libraries, so they cross-compile (docs/targets.md). The exporter and the
+# other host tools need libzip and OpenSSL and run on the build machine; their libraries are
+# built for the target too when the tests are, because the target's tests link them.
 add_subdirectory(common)
-foreach(dir export/checkpoint export replay sim dbc ecu plant latency)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(replay)
+add_subdirectory(ecu)
+add_subdirectory(latency)
+if(FLIPNET_BUILD_HOST_TOOLS OR FLIPNET_BUILD_TESTS)
+  add_subdirectory(export/checkpoint)
+  add_subdirectory(dbc)
+  add_subdirectory(export)
+endif()
+if(FLIPNET_BUILD_HOST_TOOLS)
+  add_subdirectory(sim)
+  add_subdirectory(plant)
+endif()

@@ -19,7 +19,7 @@ add_custom_command(OUTPUT ${control_dir}/flipnet.flip ${control_dir}/mlp.flip
           --activation gelu --output-activation tanh ${control_binding}
   COMMAND flipnet-export ${lk}/mlp.pt -o ${control_dir}/unbound.flip --force --arch mlp
           --activation gelu --output-activation tanh
-  DEPENDS flipnet-export ${control_dbc} ${lk}/flipnet.pt ${lk}/mlp.pt
+  DEPENDS ${FLIPNET_EXPORT_DEPENDS} ${control_dbc} ${lk}/flipnet.pt ${lk}/mlp.pt
   COMMENT "flipnet-export: the control loop test blobs"
   VERBATIM)
 add_custom_target(control_test_blobs ALL

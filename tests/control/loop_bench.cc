@@ -12,12 +12,14 @@
 namespace flipnet::control::testing {
 namespace {
 
-std::vector<uint8_t> read_blob(BenchModel kind) {
+tools::AlignedBytes read_blob(BenchModel kind) {
   const char* path =
       kind == BenchModel::kFlipNet ? FLIPNET_LOOP_TEST_FLIPNET_BLOB : FLIPNET_LOOP_TEST_MLP_BLOB;
   std::ifstream in(path, std::ios::binary);
   REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                   std::istreambuf_iterator<char>()};
+  return tools::AlignedBytes(bytes);
 }
 
 const blob::SignalRecord& first_signal_named(const can::IoBinding& b, const char* name) {
@@ -56,7 +58,7 @@ bool FakeBus::send(const can::CanFrame& frame) {
 }
 
 LoopBench::LoopBench(BenchModel kind) : blob(read_blob(kind)) {
-  REQUIRE(opened.open({blob.data(), blob.size()}));
+  REQUIRE(opened.open(blob.span()));
   REQUIRE(can::prepare_io_binding(opened.view, opened.model, &binding).ok());
   lateral_message = binding.find_message_by_name("LK_Lateral");
   heading_message = binding.find_message_by_name("LK_Heading");
@@ -143,8 +145,9 @@ double LoopBench::steer_in(const std::vector<can::CanFrame>& frames) const {
   return value;
 }
 
-ReferencePolicy::ReferencePolicy(const LoopBench& bench) : blob(bench.blob) {
-  REQUIRE(opened.open({blob.data(), blob.size()}));
+ReferencePolicy::ReferencePolicy(const LoopBench& bench)
+    : blob(bench.blob.data(), bench.blob.size()) {
+  REQUIRE(opened.open(blob.span()));
 }
 
 float ReferencePolicy::step(float lateral, float heading) {

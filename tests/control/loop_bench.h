@@ -12,6 +12,7 @@
 #include "runtime/can/io_binding.h"
 #include "runtime/control/control_loop.h"
 #include "tests/support/opened_policy.h"
+#include "tools/export/aligned_bytes.h"
 
 namespace flipnet::control::testing {
 
@@ -64,7 +65,7 @@ struct LoopBench {
   double steer_in(const std::vector<can::CanFrame>& frames) const;
 
   flipnet::testing::OpenedPolicy opened;
-  std::vector<uint8_t> blob;
+  tools::AlignedBytes blob;  // 16-byte aligned, as BlobView::open needs on every target
   can::IoBinding binding;
   FakeBus bus;
   FakeClock clock;
@@ -80,7 +81,7 @@ struct ReferencePolicy {
   explicit ReferencePolicy(const LoopBench& bench);
   float step(float lateral, float heading);
   flipnet::testing::OpenedPolicy opened;
-  std::vector<uint8_t> blob;
+  tools::AlignedBytes blob;  // 16-byte aligned, as BlobView::open needs on every target
 };
 
 // The value as the signal carries it: round(value / factor) * factor.

@@ -1,11 +1,13 @@
 # Bad command lines stop flipnet-ecu with exit status 1 and "flipnet-ecu: error: ..." naming the
 # flag or file, before it opens a socket or runs a cycle; an existing --stats-json is never
 # replaced without --force. Variables: ECU, BLOBS (tests/control's blobs), WORK_DIR.
+# ECU may start with an emulator's words, "|"-joined (cmake/target_runner.cmake).
+string(REPLACE "|" ";" ECU "${ECU}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 function(expect_failure name pattern)
-  execute_process(COMMAND "${ECU}" ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET
+  execute_process(COMMAND ${ECU} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET
     TIMEOUT 20)
   if(NOT rc EQUAL 1)
     message(FATAL_ERROR "${name}: exit status '${rc}', expected 1 (stderr: ${err})")

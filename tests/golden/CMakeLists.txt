@@ -2,6 +2,10 @@
 # each run through the real command-line tools.
 add_executable(compare_actions compare_actions.cc)
 target_compile_options(compare_actions PRIVATE ${FLIPNET_WARNINGS})
+# The blob is made on the host (flipnet-export), the actions on the target (flipnet-replay, under
+# the emulator in a cross build), as a deployment does.
+flipnet_target_command(golden_replay flipnet-replay)
+flipnet_target_command(golden_compare compare_actions)
 
 set(manifest_path ${CMAKE_CURRENT_SOURCE_DIR}/manifest.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
@@ -26,8 +30,8 @@ foreach(i RANGE ${last})
   string(REPLACE ";" "|" args_joined "${args}")  # a list cannot cross -D intact
   add_test(NAME golden.${name}
     COMMAND ${CMAKE_COMMAND}
-      -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
-      -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=${golden_replay}
+      -DCOMPARE=${golden_compare} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cases -DNAME=${name} -DCHECKPOINT=${checkpoint}
       "-DARGS=${args_joined}" -DOBSERVATIONS=${observations} -DEXPECTED=${expected}
       -DTOLERANCE=${tolerance} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_case.cmake)

@@ -22,6 +22,11 @@ if(FLIPNET_SANITIZE)
   message(STATUS "tests/hil: HIL tests left out of the sanitizer build (ASan cannot run in UML)")
   return()
 endif()
+# The bench boots the build machine's UML kernel with the host's can-utils and python-can: a
+# cross build runs the host tests above on the target, the HIL tests run in the host build.
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 
 add_executable(test_can_port_hil
   hil_main.cc

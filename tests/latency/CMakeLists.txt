@@ -18,19 +18,20 @@ add_executable(test_latency
 add_dependencies(test_latency flipnet-latency)
 target_compile_options(test_latency PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_latency PRIVATE ${FLIPNET_TEST_DEFINITIONS}
-  FLIPNET_LATENCY_BINARY="$<TARGET_FILE:flipnet-latency>"
+  FLIPNET_LATENCY_COMMAND="${FLIPNET_ON_TARGET_SHELL} $<TARGET_FILE:flipnet-latency>"
   FLIPNET_LATENCY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 target_link_libraries(test_latency PRIVATE flipnet_latency nlohmann_json::nlohmann_json
   Catch2::Catch2)
 catch_discover_tests(test_latency TEST_PREFIX "latency.")
 
+flipnet_target_command(latency_command flipnet-latency)
 add_test(NAME latency_cli.bad_arguments_are_refused_by_name
-  COMMAND ${CMAKE_COMMAND} -DLATENCY=$<TARGET_FILE:flipnet-latency> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -DLATENCY=${latency_command} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bad_arguments
     -P ${CMAKE_CURRENT_SOURCE_DIR}/latency_cli_bad_arguments.cmake)
 
-# ASan cannot run in UML (docs/can-bench.md): the HIL test is in the plain build only.
-if(FLIPNET_SANITIZE OR NOT TARGET flipnet-ecu)
+# ASan cannot run in UML (docs/can-bench.md): the HIL test is in the plain host build only.
+if(FLIPNET_SANITIZE OR CMAKE_CROSSCOMPILING OR NOT TARGET flipnet-ecu)
   return()
 endif()
 add_test(NAME hil.latency_can_probe_measures_flipnet_ecu_triggered

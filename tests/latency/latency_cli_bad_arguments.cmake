@@ -1,11 +1,13 @@
 # Bad command lines stop flipnet-latency with exit status 1 and "flipnet-latency: error: ..."
 # naming the flag or file, before anything is measured or written; an existing output is never
 # replaced without --force. Variables: LATENCY, SOURCE_DIR, WORK_DIR.
+# LATENCY may start with an emulator's words, "|"-joined (cmake/target_runner.cmake).
+string(REPLACE "|" ";" LATENCY "${LATENCY}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 function(expect_failure name pattern)
-  execute_process(COMMAND "${LATENCY}" ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
+  execute_process(COMMAND ${LATENCY} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
     OUTPUT_VARIABLE out TIMEOUT 30)
   if(NOT rc EQUAL 1)
     message(FATAL_ERROR "${name}: exit status '${rc}', expected 1 (stderr: ${err})")

@@ -18,7 +18,7 @@
 
 namespace {
 
-const std::string kTool = FLIPNET_LATENCY_BINARY;
+const std::string kTool = FLIPNET_LATENCY_COMMAND;  // behind the emulator in a cross build
 const std::string kWork = FLIPNET_LATENCY_WORK_DIR;
 const std::string kSource = FLIPNET_SOURCE_DIR;
 

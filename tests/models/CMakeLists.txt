@@ -1,6 +1,8 @@
 # The shipped reference models (models/manifest.json): each checkpoint exports to exactly the
 # committed blob, which loads, passes its self-test and reproduces the PyTorch actions the
 # training script recorded, through the real command-line tools.
+flipnet_target_command(golden_replay flipnet-replay)
+flipnet_target_command(golden_compare compare_actions)
 function(add_model_tests manifest_path)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
   file(READ ${manifest_path} manifest)
@@ -20,8 +22,8 @@ function(add_model_tests manifest_path)
     string(REPLACE ";" "|" args_joined "${args}")
     add_test(NAME models.${task}.${net}
       COMMAND ${CMAKE_COMMAND}
-        -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=$<TARGET_FILE:flipnet-replay>
-        -DCOMPARE=$<TARGET_FILE:compare_actions> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DEXPORT=$<TARGET_FILE:flipnet-export> -DREPLAY=${golden_replay}
+        -DCOMPARE=${golden_compare} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${task} -DNAME=${net}
         -DCHECKPOINT=${folder}/${net}.pt "-DARGS=${args_joined}"
         -DSHIPPED=${PROJECT_SOURCE_DIR}/${folder}/${net}.flip
@@ -37,7 +39,11 @@ add_model_tests(${PROJECT_SOURCE_DIR}/models/manifest.json)
 # the shapes the speed targets are measured on are proven against PyTorch too.
 add_model_tests(${PROJECT_SOURCE_DIR}/models/benchmark/manifest.json)
 
-# What the models are for, as models/README.md states it (the table there gives the figures).
+# What the models are for, as models/README.md states it (the table there gives the figures):
+# flipnet-sim is a host tool, so these run in the host build.
+if(NOT TARGET flipnet-sim)
+  return()
+endif()
 # Without noise each network must cost at most this multiple of the LQR's.
 set(lqr_margin_double-integrator 1.10)
 set(lqr_margin_lane-keeping 1.20)

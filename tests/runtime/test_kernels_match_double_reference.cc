@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -168,9 +169,16 @@ TEST_CASE("a layer with the inverse FFT folded in equals the layer after the inv
     std::vector<flipnet::ComplexFloat> spectrum(bins);
     for (uint32_t k = 0; k < bins; ++k) spectrum[k] = {split[k], split[bins + k]};
 
-    std::vector<uint8_t> plan(flipnet::RealFft::required_bytes(n) + 16);
+    // The plan must start on the arena alignment, which malloc does not give on every target
+    // (8 bytes on 32-bit Arm): align inside a little slack.
+    const size_t plan_bytes = flipnet::RealFft::required_bytes(n);
+    std::vector<uint8_t> plan(plan_bytes + flipnet::Arena::kAlignment);
+    void* plan_start = plan.data();
+    size_t plan_space = plan.size();
+    REQUIRE(std::align(flipnet::Arena::kAlignment, plan_bytes, plan_start, plan_space) != nullptr);
     flipnet::RealFft fft;
-    REQUIRE(fft.init(n, flipnet::MutableByteSpan(plan.data(), plan.size())).ok());
+    REQUIRE(
+        fft.init(n, flipnet::MutableByteSpan(static_cast<uint8_t*>(plan_start), plan_bytes)).ok());
     std::vector<float> row(n);
     fft.inverse(spectrum.data(), row.data());
 

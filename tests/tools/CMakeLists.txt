@@ -3,7 +3,8 @@ target_compile_options(test_tools PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(test_tools PRIVATE flipnet_observation_csv Catch2::Catch2)
 catch_discover_tests(test_tools)
 
+flipnet_target_command(replay_command flipnet-replay)
 add_test(NAME replay_cli.bad_input_and_existing_output
-  COMMAND ${CMAKE_COMMAND} -DREPLAY=$<TARGET_FILE:flipnet-replay>
+  COMMAND ${CMAKE_COMMAND} -DREPLAY=${replay_command}
     -DBLOB=${PROJECT_SOURCE_DIR}/models/double-integrator/flipnet.flip
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_cli.cmake)

@@ -1,12 +1,14 @@
 # Command-line behaviour of flipnet-replay that a user meets: bad rows stop it with the line
 # number and a non-zero exit and leave no partial output; an existing output is never overwritten
 # without --force. Variables: REPLAY, BLOB, WORK_DIR.
+# REPLAY may start with an emulator's words, "|"-joined (cmake/target_runner.cmake).
+string(REPLACE "|" ";" REPLAY "${REPLAY}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 function(expect_failure name input pattern)
   file(WRITE "${WORK_DIR}/${name}.csv" "${input}")
-  execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/${name}.csv"
+  execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/${name}.csv"
     --output "${WORK_DIR}/${name}.out.csv" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(rc EQUAL 0)
     message(FATAL_ERROR "${name}: exit status 0, expected a failure")
@@ -26,7 +28,7 @@ expect_failure(infinity "0.1,-inf\n" "infinity.csv:1: field 2: value is NaN or i
 
 # A blob that is not one: the runtime's own message, non-zero exit.
 file(WRITE "${WORK_DIR}/garbage.flip" "this is not a blob, not even close to one...................")
-execute_process(COMMAND "${REPLAY}" "${WORK_DIR}/garbage.flip" --input "${WORK_DIR}/nan.csv"
+execute_process(COMMAND ${REPLAY} "${WORK_DIR}/garbage.flip" --input "${WORK_DIR}/nan.csv"
   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
 if(rc EQUAL 0 OR NOT err MATCHES "bad magic")
   message(FATAL_ERROR "garbage blob: rc ${rc}, '${err}'")
@@ -34,10 +36,10 @@ endif()
 
 # Good input works; then the same output path is refused without --force, kept intact.
 file(WRITE "${WORK_DIR}/good.csv" "0.1,0.2\n0.3,0.4\n")
-execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
+execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
   RESULT_VARIABLE rc)
 file(READ "${WORK_DIR}/good.out.csv" first)
-execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
+execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/good.csv" --output "${WORK_DIR}/good.out.csv"
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 file(READ "${WORK_DIR}/good.out.csv" second)
 if(rc EQUAL 0 OR NOT err MATCHES "exists; pass --force" OR NOT first STREQUAL second)
@@ -51,7 +53,7 @@ endif()
 
 # A device is written in place, never replaced by a renamed file (that once turned /dev/null
 # into a regular file).
-execute_process(COMMAND "${REPLAY}" "${BLOB}" --input "${WORK_DIR}/good.csv" --output /dev/null
+execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/good.csv" --output /dev/null
   RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR EXISTS /dev/null.partial)
   message(FATAL_ERROR "output to /dev/null: rc ${rc}, '${err}'")

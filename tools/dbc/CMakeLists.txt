@@ -25,6 +25,8 @@ target_compile_options(flipnet_dbc PRIVATE ${FLIPNET_WARNINGS})
 # read_file_bytes, is_valid_utf8 and printable come from the checkpoint readers.
 target_link_libraries(flipnet_dbc PUBLIC flipnet_checkpoint)
 
-add_executable(flipnet-dbc main.cc)
-target_compile_options(flipnet-dbc PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet-dbc PRIVATE flipnet_dbc CLI11::CLI11)
+if(FLIPNET_BUILD_HOST_TOOLS)
+  add_executable(flipnet-dbc main.cc)
+  target_compile_options(flipnet-dbc PRIVATE ${FLIPNET_WARNINGS})
+  target_link_libraries(flipnet-dbc PRIVATE flipnet_dbc CLI11::CLI11)
+endif()

@@ -1,9 +1,6 @@
 # flipnet-export: a host tool (exceptions allowed). Everything but main.cc is the library
-# flipnet_export, which the tests link.
-if(NOT TARGET flipnet_checkpoint)
-  message(WARNING "flipnet_checkpoint (tools/export/checkpoint) is missing: flipnet-export is not built")
-  return()
-endif()
+# flipnet_export, which the tests link; a cross build compiles the library for the target's
+# tests and takes the executable from a host build (cmake/host_exporter.cmake).
 
 add_library(flipnet_export STATIC
   activation_math.cc
@@ -42,6 +39,8 @@ target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_dbc flipnet_runtime flipnet_tool_files
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 
-add_executable(flipnet-export main.cc)
-target_compile_options(flipnet-export PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet-export PRIVATE flipnet_export)
+if(FLIPNET_BUILD_HOST_TOOLS)
+  add_executable(flipnet-export main.cc)
+  target_compile_options(flipnet-export PRIVATE ${FLIPNET_WARNINGS})
+  target_link_libraries(flipnet-export PRIVATE flipnet_export)
+endif()

@@ -65,7 +65,8 @@ NormFlag detected_norm(const TensorMap& t, const std::string& p) {
 }
 
 std::vector<double> vector_or(const TensorMap& t, const std::string& key, int64_t n, double fill) {
-  return has_tensor(t, key) ? get_vector(t, key, n) : std::vector<double>(n, fill);
+  return has_tensor(t, key) ? get_vector(t, key, n)
+                            : std::vector<double>(static_cast<size_t>(n), fill);
 }
 
 void read_norm(const TensorMap& t, const std::string& p, int64_t d, FftFlag fft,

@@ -21,9 +21,11 @@ double spectral_norm_sigma(const Tensor& weight_orig, const Tensor& u, const Ten
                     shape_text(weight_orig.shape) + " needs " + std::to_string(rows) + " and " +
                     std::to_string(cols));
   double sigma = 0.0;
-  for (int64_t r = 0; r < rows; ++r) {
+  const size_t row_count = static_cast<size_t>(rows), col_count = static_cast<size_t>(cols);
+  for (size_t r = 0; r < row_count; ++r) {
     double wv = 0.0;
-    for (int64_t c = 0; c < cols; ++c) wv += weight_orig.values[r * cols + c] * v.values[c];
+    for (size_t c = 0; c < col_count; ++c)
+      wv += weight_orig.values[r * col_count + c] * v.values[c];
     sigma += u.values[r] * wv;
   }
   if (!std::isfinite(sigma) || sigma == 0.0)

@@ -49,10 +49,11 @@ std::string realtime_line(const LatencyReport& r) {
 std::string can_lines(const LatencyReport& r) {
   const CanProbeRun& run = *r.can.run;
   std::string text = format(
-      "exchanges: %zu sent on %s, %zu answered, %llu lost (peer timeout %lld ms); connect took "
+      "exchanges: %zu sent on %s, %llu answered, %llu lost (peer timeout %lld ms); connect took "
       "%zu, "
       "%llu unexpected actuator frames, %llu send failures\n",
-      run.latency_ns.size(), r.plan.arguments.can.c_str(), run.latency_ns.size() - run.lost,
+      run.latency_ns.size(), r.plan.arguments.can.c_str(),
+      static_cast<unsigned long long>(run.latency_ns.size() - run.lost),
       static_cast<unsigned long long>(run.lost),
       static_cast<long long>(r.plan.peer_timeout_ns / 1000000), run.connect_attempts,
       static_cast<unsigned long long>(run.unexpected_frames),
