@@ -29,9 +29,12 @@ done
 cd "$root"
 configure_args=()
 [ -z "${FLIPNET_HOST_EXPORT:-}" ] || configure_args+=("-DFLIPNET_HOST_EXPORT=$FLIPNET_HOST_EXPORT")
+start=$SECONDS
 cmake --preset "$preset" "${configure_args[@]}" > /dev/null
 cmake --build --preset "$preset" -j "$(nproc)"
-echo "target.sh: size report of $preset: build-$preset/size-report.md"
+echo "target.sh: $preset built in $((SECONDS - start)) s; size report: build-$preset/size-report.md"
 if [ "$run_tests" = 1 ]; then
+  start=$SECONDS
   ctest --preset "$preset" -j "$(nproc)"
+  echo "target.sh: $preset tests passed in $((SECONDS - start)) s"
 fi

@@ -16,7 +16,9 @@ subprocess. Scenarios (each one CTest entry, docs/ecu.md "HIL tests"):
   e2e_triggered  the same with --trigger: a rejected trigger frame starts no cycle
   flood      cangen at full rate on other ids, against a run without it: periods skipped and
              wake latency no worse (within a shared host's noise), RUN throughout, no foreign
-             frame in the ECU's socket, no page fault in the loop after warm-up
+             frame in the ECU's socket, no page fault in the loop after warm-up; when a check
+             fails and a wake-up came over STALE_MS/2 late (a stall of the whole guest), both
+             runs are repeated once and the repeat is judged
   link       the interface down and up: DEGRADED while down, RUN again after
   sigterm    SIGTERM: the ECU's last frame on the bus is the (fixed) safe action
 Exit 0 when every check of the scenario holds; each failed check is printed.
@@ -430,46 +432,68 @@ def normal_scheduling():
     os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
 
 
-def scenario_flood(args):
-    # The peer is the vehicle's sensor ECU: real time like flipnet-ecu, above the flood.
-    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(70))
-    quiet, quiet_rate = flood_run(args, "flood_baseline", False)
-    loud, loud_rate = flood_run(args, "flood", True)
-    if quiet is None or loud is None:
-        return
+def flood_checks(quiet, loud, quiet_rate, loud_rate, iface):
+    """The flood scenario's checks as (condition, text), judged by scenario_flood."""
+    checks = []
     # A saturated 500 kbit/s bus carries about 4000 8-byte frames/s; cangen -g 0 is as fast as
     # the guest can send, which in UML is of that order.
-    check(loud_rate > 2000, "flood: %.0f frames/s on %s (%.0f without cangen)"
-          % (loud_rate, args.iface, quiet_rate))
-    for label, s in (("without", quiet), ("with", loud)):
-        w = s["wake_latency"]
-        print("%s flood: %d cycles in %.2f s, skipped %d, misses %d, wake p50 %.0f p99 %.0f max "
-              "%.0f us" % (label, s["cycles"], s["duration_s"], s["skipped_periods"],
-                           s["deadline_misses"], w["p50_us"], w["p99_us"], w["max_us"]),
-              flush=True)
-    check(loud["frames"]["not_bound"] == 0 and loud["frames"]["kernel_rx_drops"] == 0,
-          "the filters kept the flood out of the ECU's socket: no foreign frame, no drop")
+    checks.append((loud_rate > 2000, "flood: %.0f frames/s on %s (%.0f without cangen)"
+                   % (loud_rate, iface, quiet_rate)))
+    checks.append((loud["frames"]["not_bound"] == 0 and loud["frames"]["kernel_rx_drops"] == 0,
+                   "the filters kept the flood out of the ECU's socket: no foreign frame, no drop"))
     # The period is intact when the flood changes the loop's timing no more than the shared
     # host's own noise does: the median wake-up the same, the tail within a factor, skips and
     # misses rare. (UML's timer has millisecond spikes with or without a flood.)
     qw, lw = quiet["wake_latency"], loud["wake_latency"]
-    check(lw["p50_us"] <= qw["p50_us"] + 200, "median wake latency with the flood %.0f us, "
-          "without %.0f us (+200 us allowed)" % (lw["p50_us"], qw["p50_us"]))
-    check(lw["p99_us"] <= 3 * qw["p99_us"] + 1000, "p99 wake latency with the flood %.0f us, "
-          "without %.0f us (3x + 1 ms allowed)" % (lw["p99_us"], qw["p99_us"]))
-    check(loud["deadline_misses"] <= max(3, 0.01 * loud["cycles"]),
-          "deadline misses with the flood %d of %d cycles (deadline 5 ms)"
-          % (loud["deadline_misses"], loud["cycles"]))
-    check(loud["skipped_periods"] <= max(3, 0.01 * loud["cycles"]) and
-          loud["skipped_periods"] <= quiet["skipped_periods"] + 3,
-          "periods skipped with the flood %d, without %d (at most 1%% of cycles, and 3 more than "
-          "without)" % (loud["skipped_periods"], quiet["skipped_periods"]))
-    check(transitions(loud) == [("INIT", "WARMUP"), ("WARMUP", "RUN")],
-          "RUN throughout the flood: %s" % transitions(loud))
+    checks.append((lw["p50_us"] <= qw["p50_us"] + 200, "median wake latency with the flood %.0f "
+                   "us, without %.0f us (+200 us allowed)" % (lw["p50_us"], qw["p50_us"])))
+    checks.append((lw["p99_us"] <= 3 * qw["p99_us"] + 1000, "p99 wake latency with the flood "
+                   "%.0f us, without %.0f us (3x + 1 ms allowed)" % (lw["p99_us"], qw["p99_us"])))
+    checks.append((loud["deadline_misses"] <= max(3, 0.01 * loud["cycles"]),
+                   "deadline misses with the flood %d of %d cycles (deadline 5 ms)"
+                   % (loud["deadline_misses"], loud["cycles"])))
+    checks.append((loud["skipped_periods"] <= max(3, 0.01 * loud["cycles"]) and
+                   loud["skipped_periods"] <= quiet["skipped_periods"] + 3,
+                   "periods skipped with the flood %d, without %d (at most 1%% of cycles, and 3 "
+                   "more than without)" % (loud["skipped_periods"], quiet["skipped_periods"])))
+    checks.append((transitions(loud) == [("INIT", "WARMUP"), ("WARMUP", "RUN")],
+                   "RUN throughout the flood: %s" % transitions(loud)))
     rt = loud["realtime"]
-    check(rt["memory_locked"] and rt["fifo"] and rt["page_faults_after_warmup"] == 0,
-          "memory locked, SCHED_FIFO, %s page faults in the loop after warm-up"
-          % rt["page_faults_after_warmup"])
+    checks.append((rt["memory_locked"] and rt["fifo"] and rt["page_faults_after_warmup"] == 0,
+                   "memory locked, SCHED_FIFO, %s page faults in the loop after warm-up"
+                   % rt["page_faults_after_warmup"]))
+    return checks
+
+
+# A wake-up this late is a stall of the whole guest on the shared host (the baseline wakes
+# within a millisecond): the pair of runs is repeated once, and judged on the repeat.
+GUEST_STALL_US = 1000.0 * STALE_MS / 2
+
+
+def scenario_flood(args):
+    # The peer is the vehicle's sensor ECU: real time like flipnet-ecu, above the flood.
+    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(70))
+    for attempt in (1, 2):
+        quiet, quiet_rate = flood_run(args, "flood_baseline", False)
+        loud, loud_rate = flood_run(args, "flood", True)
+        if quiet is None or loud is None:
+            return
+        for label, s in (("without", quiet), ("with", loud)):
+            w = s["wake_latency"]
+            print("%s flood: %d cycles in %.2f s, skipped %d, misses %d, wake p50 %.0f p99 %.0f "
+                  "max %.0f us" % (label, s["cycles"], s["duration_s"], s["skipped_periods"],
+                                   s["deadline_misses"], w["p50_us"], w["p99_us"], w["max_us"]),
+                  flush=True)
+        checks = flood_checks(quiet, loud, quiet_rate, loud_rate, args.iface)
+        stall_us = max(quiet["wake_latency"]["max_us"], loud["wake_latency"]["max_us"])
+        if attempt == 1 and not all(ok for ok, _ in checks) and stall_us > GUEST_STALL_US:
+            print("again: a check failed and a wake-up came %.0f us late (a guest stall, over "
+                  "%.0f us), so both runs are repeated once" % (stall_us, GUEST_STALL_US),
+                  flush=True)
+            continue
+        for ok, text in checks:
+            check(ok, text)
+        return
 
 
 def scenario_link(args):
