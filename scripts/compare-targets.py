@@ -35,6 +35,10 @@ def read_actions(path):
     return rows
 
 
+def worst_relative_error(got, expected):
+    return max(abs(a - e) / max(1.0, abs(e)) for ra, re in zip(got, expected) for a, e in zip(ra, re))
+
+
 def replay(command, blob, observations, output):
     subprocess.run(command + [blob, "-i", observations, "-o", output, "--force", "--quiet"],
                    check=True)
@@ -45,10 +49,7 @@ def models():
     for manifest in ("models/manifest.json", "models/benchmark/manifest.json"):
         with open(os.path.join(ROOT, manifest)) as f:
             for entry in json.load(f):
-                folder = os.path.join(ROOT, "models", entry["task"])
-                if entry["task"] == "benchmark":
-                    folder = os.path.join(ROOT, "models", "benchmark")
-                yield entry["task"], entry["net"], folder
+                yield entry["task"], entry["net"], os.path.join(ROOT, "models", entry["task"])
 
 
 def main():
@@ -73,16 +74,14 @@ def main():
             observations = os.path.join(folder, net + "-observations.csv")
             expected = read_actions(os.path.join(folder, net + "-expected-actions.csv"))
             host = replay(host_replay, blob, observations, os.path.join(work, "host.csv"))
-            host_error = max(abs(a - e) / max(1.0, abs(e))
-                             for ra, re in zip(host, expected) for a, e in zip(ra, re))
+            host_error = worst_relative_error(host, expected)
             for name, command in targets:
                 got = replay(command, blob, observations, os.path.join(work, name + ".csv"))
                 if len(got) != len(host):
                     sys.exit("compare-targets: %s gave %d rows for %s/%s, host %d"
                              % (name, len(got), task, net, len(host)))
                 diffs = [abs(a - h) for ra, rh in zip(got, host) for a, h in zip(ra, rh)]
-                error = max(abs(a - e) / max(1.0, abs(e))
-                            for ra, re in zip(got, expected) for a, e in zip(ra, re))
+                error = worst_relative_error(got, expected)
                 equal = sum(1 for d in diffs if d == 0.0) / len(diffs)
                 print("| %s/%s | %d | %s | %.2g | %.1f %% | %.2g (%.2g) |"
                       % (task, net, len(host), name, max(diffs), 100 * equal, error, host_error))
