@@ -76,6 +76,7 @@ Status check_tensor(const blob::TensorRecord& t, uint32_t i, const blob::Section
   if (!is_aligned(t.offset)) return Status::Error(ErrorCode::kTensorMisaligned, "tensor", i);
   if (t.offset < weights.offset || !in_bounds(t.offset - weights.offset, t.bytes, weights.bytes))
     return Status::Error(ErrorCode::kTensorOutOfBounds, "tensor", i);
+  // cppcheck-suppress invalidPointerCast ; in place: IEEE-754 binary32 (docs/blob-format.md)
   const float* values = reinterpret_cast<const float*>(base + t.offset);
   const uint64_t floats = t.bytes / sizeof(float);
   for (uint64_t k = 0; k < floats; ++k) {
@@ -180,6 +181,7 @@ TensorView BlobView::tensor(uint32_t i) const {
   TensorView v;
   if (i >= tensor_count_) return v;
   v.record = &tensors_[i];
+  // cppcheck-suppress invalidPointerCast ; in place: IEEE-754 binary32 (docs/blob-format.md)
   v.data = reinterpret_cast<const float*>(bytes_.data + v.record->offset);
   v.rows = v.record->rows;
   v.cols = v.record->cols;

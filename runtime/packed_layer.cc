@@ -19,12 +19,11 @@ void PackedLayer::init(uint32_t rows, uint32_t cols, blob::Activation activation
   activation_ = activation;
   kernels_ = &kernels;
   const size_t count = size_t{padded_rows_} * cols_;
-  // Cache-line aligned, so no vector load of a panel straddles two lines.
+  // Cache-line aligned, so no vector load of a panel straddles two lines: stepped from `raw` in
+  // whole floats (the arena aligns to 16) rather than cast from an integer, keeping provenance.
   float* raw = arena.allocate<float>(count + kCacheLine / sizeof(float));
-  panels_ = raw == nullptr
-                ? nullptr
-                : reinterpret_cast<float*>((reinterpret_cast<uintptr_t>(raw) + kCacheLine - 1) &
-                                           ~uintptr_t{kCacheLine - 1});
+  const size_t past_line = reinterpret_cast<uintptr_t>(raw) % kCacheLine;
+  panels_ = raw == nullptr || past_line == 0 ? raw : raw + (kCacheLine - past_line) / sizeof(float);
   bias_ = arena.allocate<float>(padded_rows_);
   if (panels_ == nullptr || bias_ == nullptr) return;  // measuring, or the caller sees overflow
   for (size_t i = 0; i < count; ++i) panels_[i] = 0.0f;

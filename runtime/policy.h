@@ -24,6 +24,7 @@ class Policy {
   // The state lives in the arena: a copy would share it with the original.
   Policy(const Policy&) = delete;
   Policy& operator=(const Policy&) = delete;
+  ~Policy() = default;
 
   // Arena bytes init() needs for this model; 0 if the model cannot run (bad FFT length).
   static size_t arena_bytes(const Model& model);

@@ -190,7 +190,7 @@ namespace {
 // 2.5x faster than estimated (n ~ 150..300 at -O2 on x86-64), but the matrix takes n^2 bytes,
 // which an ECU cache would not hold, so the estimate stays conservative.
 double estimated_cost(int algorithm, uint32_t n) {
-  const double pairs = (n + 1) / 2 - 1;
+  const uint32_t pairs = (n + 1) / 2 - 1;  // whole sine/cosine row pairs
   switch (algorithm) {
     case 0:  // kDirect
       return 4.4 * pairs * static_cast<double>(direct_stride(n)) + 8.0 * n + 45.0;
@@ -209,11 +209,12 @@ double estimated_cost(int algorithm, uint32_t n) {
     default: {  // kFactoredHalf
       // 8 flops per complex multiply-add in the two matrix stages and the twiddles, on the
       // vector kernels, so divided by their lanes; the gather and the split are scalar.
-      const uint32_t q = smooth_part(n / 2);
-      const uint32_t p = n / 2 / q;
+      const uint32_t h = n / 2;
+      const uint32_t q = smooth_part(h);
+      const uint32_t p = h / q;
       const double lanes = kernels::best_kernels().lanes;
       const double matrix = static_cast<double>(q) * padded_row(p) * (p + q + 1);
-      return 8.0 * matrix / lanes + 12.0 * (n / 2) + 95.0;
+      return 8.0 * matrix / lanes + 12.0 * h + 95.0;
     }
   }
 }
@@ -271,11 +272,11 @@ Layout carve(uint32_t n, int algorithm, Arena& arena) {
       const uint32_t q = smooth_part(h);
       const size_t row = padded_row(h / q);
       l.twiddles = arena.allocate<ComplexFloat>(h / 2 + 1);
-      l.dft_p = arena.allocate<float>(2 * (h / q) * row);
+      l.dft_p = arena.allocate<float>(2 * size_t{h / q} * row);
       l.dft_q = arena.allocate<float>(2 * size_t{q} * q);
-      l.stage_twiddles = arena.allocate<float>(2 * q * row);
-      l.stage_a = arena.allocate<float>(2 * q * row);
-      l.stage_b = arena.allocate<float>(2 * q * row);
+      l.stage_twiddles = arena.allocate<float>(2 * size_t{q} * row);
+      l.stage_a = arena.allocate<float>(2 * size_t{q} * row);
+      l.stage_b = arena.allocate<float>(2 * size_t{q} * row);
       l.work_a = arena.allocate<ComplexFloat>(h);
       break;
     }
@@ -380,9 +381,13 @@ Status RealFft::init(uint32_t n, Algorithm algorithm, MutableByteSpan memory) {
     // lags a forward transform reads; the inverse of kBluesteinReal uses it mirrored.
     const uint32_t size = l.fft_size;
     const uint32_t outputs = algorithm == Algorithm::kBluesteinHalf ? h : h + 1;
+    // work_a is set: a chirp comes with fft_size >= 2 (best_fft_size), which the analyzer
+    // does not follow through that function's loop.
+    // NOLINTBEGIN(clang-analyzer-core.CallAndMessage)
     for (uint32_t i = 0; i < size; ++i) l.work_a[i] = ComplexFloat{0, 0};
     for (uint32_t i = 0; i < outputs; ++i) l.work_a[i] = l.chirp[i];
     for (uint32_t i = 1; i < length; ++i) l.work_a[size - i] = l.chirp[i];
+    // NOLINTEND(clang-analyzer-core.CallAndMessage)
     kiss_fft(static_cast<kiss_fft_cfg>(l.forward_plan), as_kiss(l.work_a), as_kiss(l.work_b));
     for (uint32_t i = 0; i < size; ++i) {
       l.kernel[i] = ComplexFloat{static_cast<float>(double{l.work_b[i].re} / size),

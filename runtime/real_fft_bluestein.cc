@@ -5,6 +5,7 @@
 
 #include <kiss_fft.h>
 
+#include <cstddef>
 #include <cstdint>
 
 #include "runtime/real_fft_internal.h"
@@ -18,7 +19,7 @@ using real_fft_internal::as_kiss;
 // `mirrored_kernel` convolves with K[-l] instead, whose FFT is kernel_ read at -f. Overwrites
 // work_a.
 void RealFft::bluestein_convolve(bool mirrored_kernel) {
-  const auto plan = static_cast<kiss_fft_cfg>(forward_plan_);
+  auto* const plan = static_cast<kiss_fft_cfg>(forward_plan_);
   kiss_fft(plan, as_kiss(work_a_), as_kiss(work_b_));
   const uint32_t size = fft_size_;
   ComplexFloat* a = work_a_;
@@ -87,7 +88,7 @@ void RealFft::forward_bluestein_half(const float* in, ComplexFloat* out) {
   const uint32_t size = fft_size_;
   const ComplexFloat* c = chirp_;
   ComplexFloat* a = work_a_;
-  for (uint32_t j = 0; j < m; ++j) {
+  for (size_t j = 0; j < m; ++j) {
     const float zr = in[2 * j];
     const float zi = in[2 * j + 1];
     a[j] = ComplexFloat{zr * c[j].re + zi * c[j].im, zi * c[j].re - zr * c[j].im};  // z conj(c)
@@ -149,7 +150,7 @@ void RealFft::inverse_bluestein_half(const ComplexFloat* in, float* out) {
   bluestein_convolve(false);
   // z_j = conj(conj(c_j) conj(work_b_j)) = c_j work_b_j = x_{2j} + i x_{2j+1} (times n).
   const ComplexFloat* b = work_b_;
-  for (uint32_t j = 0; j < m; ++j) {
+  for (size_t j = 0; j < m; ++j) {
     out[2 * j] = c[j].re * b[j].re - c[j].im * b[j].im;
     out[2 * j + 1] = c[j].re * b[j].im + c[j].im * b[j].re;
   }

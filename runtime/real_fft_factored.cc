@@ -86,7 +86,7 @@ void RealFft::inverse_factored_half(const ComplexFloat* in, float* out) {
   // DFT of conj Z' into the same buffer would overlap: the gather copies it first, so in place
   // is safe (factored_dft reads `in` only before it writes `out`).
   factored_dft(z, true, z);
-  for (uint32_t j = 0; j < m; ++j) {
+  for (size_t j = 0; j < m; ++j) {
     out[2 * j] = z[j].re;
     out[2 * j + 1] = -z[j].im;
   }

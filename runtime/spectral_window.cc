@@ -64,14 +64,14 @@ void SpectralWindow::push(const float* row) {
     copy(spectrum, 2 * bins_, pad_spectrum_);
 }
 
-void SpectralWindow::filtered_spectrum(float* sum) const {
+void SpectralWindow::filtered_spectrum(float* out) const {
   const size_t spectrum = 2 * size_t{bins_};
-  for (size_t i = 0; i < spectrum; ++i) sum[i] = 0.0f;
+  for (size_t i = 0; i < spectrum; ++i) out[i] = 0.0f;
   for (uint32_t age = 0; age < ring_.length; ++age) {
     const float* s =
         ring_.is_padding(age) ? pad_spectrum_ : spectra_ + ring_.slot_of_age(age) * spectrum;
     const float* g = kernel_ + ring_.position_of_age(age) * spectrum;
-    kernels_->complex_multiply_add(s, s + bins_, g, g + bins_, bins_, sum, sum + bins_);
+    kernels_->complex_multiply_add(s, s + bins_, g, g + bins_, bins_, out, out + bins_);
   }
 }
 

@@ -104,6 +104,7 @@ CanReceiveResult CanSocket::receive(Span<ReceivedCanFrame> out) {
     const size_t limit = out.size - read < kBatch ? out.size - read : kBatch;
     const size_t got = read_batch(out, &result.frames, limit, &error);
     read += got;
+    // cppcheck-suppress knownConditionTrueFalse ; recvmmsg returns fewer when the queue empties
     if (got < limit) break;  // the queue is empty (or the call failed)
   }
   result.bound_reached = out.size > 0 && read == out.size;
@@ -142,7 +143,7 @@ CanIoStatus CanSocket::send(const can::CanFrame& frame) {
     ++counters_.tx_refused;
     return CanIoStatus::kRefused;
   }
-  canfd_frame raw;
+  canfd_frame raw;  // NOLINT(cppcoreguidelines-pro-type-member-init): to_kernel_frame zeroes it
   const size_t bytes = to_kernel_frame(frame, bitrate_switch_, &raw);
   const ssize_t sent = ::send(fd_, &raw, bytes, MSG_DONTWAIT);
   if (sent == static_cast<ssize_t>(bytes)) {

@@ -17,6 +17,7 @@ namespace {
 
 CanPortError set_option(int fd, int level, int option, const void* value, socklen_t size,
                         const char* name, const char* what) {
+  // cppcheck-suppress [ctunullpointer,nullPointer] ; CAN_RAW_FILTER's "no filter" is NULL, 0
   if (setsockopt(fd, level, option, value, size) == 0) return CanPortError{};
   return make_can_port_error(CanPortErrorCode::kSocketCall, name, errno, what);
 }

@@ -9,6 +9,7 @@
 
 namespace flipnet::linux_port {
 
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor): final, base dtor protected
 class CanSocketTransport final : public control::CanTransport {
  public:
   explicit CanSocketTransport(CanSocket& socket) : socket_(socket) {}

@@ -84,17 +84,18 @@ void* __libc_realloc(void*, size_t);
 void* __libc_memalign(size_t, size_t);
 void __libc_free(void*);
 
+// Parameters named as glibc's <stdlib.h> declares them, less its reserved leading underscores.
 void* malloc(size_t size) {
   note_allocation();
   return __libc_malloc(size);
 }
-void* calloc(size_t count, size_t size) {
+void* calloc(size_t nmemb, size_t size) {
   note_allocation();
-  return __libc_calloc(count, size);
+  return __libc_calloc(nmemb, size);
 }
-void* realloc(void* pointer, size_t size) {
+void* realloc(void* ptr, size_t size) {
   note_allocation();
-  return __libc_realloc(pointer, size);
+  return __libc_realloc(ptr, size);
 }
 void* memalign(size_t alignment, size_t size) {
   note_allocation();
@@ -104,14 +105,14 @@ void* aligned_alloc(size_t alignment, size_t size) {
   note_allocation();
   return __libc_memalign(alignment, size);
 }
-int posix_memalign(void** out, size_t alignment, size_t size) {
+int posix_memalign(void** memptr, size_t alignment, size_t size) {
   note_allocation();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
+  *memptr = __libc_memalign(alignment, size);
+  return *memptr ? 0 : 12;  // ENOMEM
 }
-void free(void* pointer) {
-  note_free(pointer);
-  __libc_free(pointer);
+void free(void* ptr) {
+  note_free(ptr);
+  __libc_free(ptr);
 }
 }
 
@@ -130,10 +131,10 @@ void operator delete(void* p) noexcept {
 void operator delete[](void* p) noexcept {
   free(p);
 }
-void operator delete(void* p, size_t) noexcept {
+void operator delete(void* p, size_t /*size*/) noexcept {
   free(p);
 }
-void operator delete[](void* p, size_t) noexcept {
+void operator delete[](void* p, size_t /*size*/) noexcept {
   free(p);
 }
 #endif

@@ -86,7 +86,7 @@ void run_periodic(control::ControlLoop& loop, const DriverConfig& config, int64_
   }
 }
 
-void run_triggered(control::ControlLoop& loop, CanSocket& socket, const DriverConfig& config,
+void run_triggered(control::ControlLoop& loop, const CanSocket& socket, const DriverConfig& config,
                    int64_t end_ns, FaultMark& mark, DriverResult* result) {
   MonotonicClock clock;
   int64_t timeout_at = clock.now_ns() + config.period_ns;
@@ -133,7 +133,7 @@ void run_triggered(control::ControlLoop& loop, CanSocket& socket, const DriverCo
 
 }  // namespace
 
-DriverResult run_control_loop(control::ControlLoop& loop, CanSocket& socket,
+DriverResult run_control_loop(control::ControlLoop& loop, const CanSocket& socket,
                               const DriverConfig& config) {
   DriverResult result;
   MonotonicClock clock;

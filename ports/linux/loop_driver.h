@@ -28,7 +28,9 @@ struct DriverResult {
   const char* failed_call = "";  // "clock_nanosleep" or "ppoll"
 };
 
-DriverResult run_control_loop(control::ControlLoop& loop, CanSocket& socket,
+// `socket` is only waited on (ppoll, trigger mode); its frames reach the loop through the
+// loop's CanTransport.
+DriverResult run_control_loop(control::ControlLoop& loop, const CanSocket& socket,
                               const DriverConfig& config);
 
 }  // namespace flipnet::linux_port

@@ -16,6 +16,7 @@ inline int64_t monotonic_ns() {
   return int64_t{now.tv_sec} * 1000000000 + now.tv_nsec;
 }
 
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor): final, base dtor protected
 class MonotonicClock final : public control::Clock {
  public:
   int64_t now_ns() override { return monotonic_ns(); }

@@ -20,6 +20,7 @@ void warn(RealtimeResult* result, const char* what, int error, const char* hint)
 
 // Touches `bytes` of stack below the caller so later cycles find those pages mapped.
 __attribute__((noinline)) void prefault_stack(size_t bytes) {
+  // cppcheck-suppress allocaCalled ; the point: a stack region of run-time size, freed on return
   volatile unsigned char* region = static_cast<volatile unsigned char*>(alloca(bytes));
   for (size_t i = 0; i < bytes; i += 4096) region[i] = 0;
 }

@@ -11,7 +11,7 @@ namespace flipnet::linux_port {
 struct RealtimeRequest {
   int fifo_priority = 0;  // 1-99 for SCHED_FIFO; 0 keeps the default scheduler
   int cpu = -1;           // >= 0: pin the calling thread to that CPU
-  size_t stack_prefault_bytes = 256 * 1024;
+  size_t stack_prefault_bytes = size_t{256} * 1024;
 };
 
 struct RealtimeResult {

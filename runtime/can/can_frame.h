@@ -27,8 +27,8 @@ struct CanFrame {
 };
 static_assert(sizeof(CanFrame) == 72, "CanFrame layout");
 static_assert(offsetof(CanFrame, data) == 8, "CanFrame layout");
-static_assert(std::is_trivial<CanFrame>::value && std::is_standard_layout<CanFrame>::value,
-              "CanFrame must stay plain data");
+static_assert(std::is_trivial<CanFrame>::value, "CanFrame must stay plain data");
+static_assert(std::is_standard_layout<CanFrame>::value, "CanFrame must stay plain data");
 
 // The CAN FD payload lengths above 8 bytes, for data length codes 9-15.
 constexpr uint8_t kFdLengths[7] = {12, 16, 20, 24, 32, 48, 64};

@@ -26,8 +26,8 @@ struct E2eP05Config {
   uint8_t reserved;           // offset 7: 0
 };
 static_assert(sizeof(E2eP05Config) == 8, "E2eP05Config layout");
-static_assert(std::is_trivial<E2eP05Config>::value && std::is_standard_layout<E2eP05Config>::value,
-              "E2eP05Config must stay plain data");
+static_assert(std::is_trivial<E2eP05Config>::value, "E2eP05Config must stay plain data");
+static_assert(std::is_standard_layout<E2eP05Config>::value, "E2eP05Config must stay plain data");
 
 // E2E_P05CheckStatusType, with AUTOSAR's values.
 enum class E2eP05Status : uint8_t {

@@ -34,8 +34,8 @@ struct SignalLayout {
 };
 static_assert(sizeof(SignalLayout) == 40, "SignalLayout layout");
 static_assert(offsetof(SignalLayout, start_bit) == 32, "SignalLayout layout");
-static_assert(std::is_trivial<SignalLayout>::value && std::is_standard_layout<SignalLayout>::value,
-              "SignalLayout must stay plain data");
+static_assert(std::is_trivial<SignalLayout>::value, "SignalLayout must stay plain data");
+static_assert(std::is_standard_layout<SignalLayout>::value, "SignalLayout must stay plain data");
 
 // DBC writes "no range" as [0|0].
 constexpr bool has_range(const SignalLayout& signal) {

@@ -15,22 +15,22 @@ namespace {
 // Floats are reinterpreted through memcpy of a fixed-width integer: the bits, not host memory
 // order, define the value, and memcpy is the one defined way to do it in C++17.
 float float_from_bits(uint32_t bits) {
-  float value;
+  float value = 0.0f;
   std::memcpy(&value, &bits, sizeof value);
   return value;
 }
 double double_from_bits(uint64_t bits) {
-  double value;
+  double value = 0.0;
   std::memcpy(&value, &bits, sizeof value);
   return value;
 }
 uint32_t bits_from_float(float value) {
-  uint32_t bits;
+  uint32_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
   return bits;
 }
 uint64_t bits_from_double(double value) {
-  uint64_t bits;
+  uint64_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
   return bits;
 }
@@ -80,7 +80,7 @@ uint64_t integer_raw(const SignalLayout& signal, double raw, bool* clamped) {
 double raw_to_physical(const SignalLayout& signal, uint64_t bits) {
   // Unchecked by contract, but a length that would make a shift undefined gives NaN instead.
   if (signal.length < 1 || signal.length > 64) return std::numeric_limits<double>::quiet_NaN();
-  double raw;
+  double raw = 0.0;
   switch (static_cast<ValueType>(signal.value_type)) {
     case ValueType::kFloat32:
       raw = float_from_bits(static_cast<uint32_t>(bits));

@@ -12,7 +12,7 @@
 namespace flipnet::control {
 
 struct ReceivedFrame {
-  can::CanFrame frame;
+  can::CanFrame frame{};
   int64_t received_ns = 0;  // arrival on the loop's clock (kernel stamp, when there is one)
 };
 

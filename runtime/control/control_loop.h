@@ -36,6 +36,7 @@ class ControlLoop {
   ControlLoop() = default;
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
+  ~ControlLoop() = default;
 
   // Checks `config` against the policy's model and the binding (fixed safe values inside the
   // action signals' ranges, a status id that is valid and not bound, a receive trigger). Every

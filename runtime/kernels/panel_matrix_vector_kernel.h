@@ -24,27 +24,27 @@ inline void panel_group(const float* p, const float* bias, uint32_t cols, const 
   constexpr uint32_t U = G >= 4 ? 1 : 4 / G;
   FloatVector acc[U][G] = {};
 #pragma GCC unroll 8
-  for (uint32_t i = 0; i < G; ++i) acc[0][i] = load(bias + i * kLanes);
+  for (uint32_t i = 0; i < G; ++i) acc[0][i] = load(bias + size_t{i} * kLanes);
   uint32_t c = 0;
-  for (; c + U <= cols; c += U, p += U * G * kLanes) {
+  for (; c + U <= cols; c += U, p += size_t{U} * G * kLanes) {
 #pragma GCC unroll 4
     for (uint32_t u = 0; u < U; ++u) {
       const FloatVector xc = splat(x[c + u]);
 #pragma GCC unroll 8
-      for (uint32_t i = 0; i < G; ++i) acc[u][i] += load(p + (u * G + i) * kLanes) * xc;
+      for (uint32_t i = 0; i < G; ++i) acc[u][i] += load(p + size_t{u * G + i} * kLanes) * xc;
     }
   }
-  for (; c < cols; ++c, p += G * kLanes) {
+  for (; c < cols; ++c, p += size_t{G} * kLanes) {
     const FloatVector xc = splat(x[c]);
 #pragma GCC unroll 8
-    for (uint32_t i = 0; i < G; ++i) acc[0][i] += load(p + i * kLanes) * xc;
+    for (uint32_t i = 0; i < G; ++i) acc[0][i] += load(p + size_t{i} * kLanes) * xc;
   }
 #pragma GCC unroll 8
   for (uint32_t i = 0; i < G; ++i) {
     FloatVector sum = acc[0][i];
 #pragma GCC unroll 4
     for (uint32_t u = 1; u < U; ++u) sum += acc[u][i];
-    store(y + i * kLanes, sum);
+    store(y + size_t{i} * kLanes, sum);
   }
 }
 
@@ -54,8 +54,8 @@ inline void panel_matrix_vector(const float* panels, const float* bias, uint32_t
   for (uint32_t first = 0; first < panel_count; first += kGroup) {
     const uint32_t group = panel_count - first < kGroup ? panel_count - first : kGroup;
     const float* p = panels + size_t{first} * kLanes * cols;
-    const float* b = bias + first * kLanes;
-    float* out = y + first * kLanes;
+    const float* b = bias + size_t{first} * kLanes;
+    float* out = y + size_t{first} * kLanes;
     switch (group) {
       case 1:
         panel_group<1>(p, b, cols, x, out);
