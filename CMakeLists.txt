@@ -23,6 +23,9 @@ option(FLIPNET_STATIC_FIRMWARE
        "Link flipnet-ecu, flipnet-replay and flipnet-latency with no shared library but the C library (docs/targets.md)"
        OFF)
 option(FLIPNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The fuzz build (`cmake --preset fuzz`, docs/fuzzing.md): clang with libFuzzer, ASan and UBSan.
+option(FLIPNET_FUZZ "Build the libFuzzer targets fuzz-<target> (clang only)" OFF)
+set(FLIPNET_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under ctest in the fuzz build")
 option(FLIPNET_WERROR "Treat warnings as errors" OFF)
 # The microbenchmarks (bench/) are on by default when Google Benchmark (libbenchmark-dev) is there.
 find_package(benchmark QUIET)
@@ -47,6 +50,16 @@ if(FLIPNET_SANITIZE)
   # built without it (-fno-rtti), so a tool deriving from their interfaces would not link.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(FLIPNET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLIPNET_FUZZ needs clang (libFuzzer): use `cmake --preset fuzz`")
+  endif()
+  # Every object gets the coverage counters; only the fuzz-<target> executables link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
@@ -77,6 +90,10 @@ if(FLIPNET_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(FLIPNET_FUZZ AND NOT FLIPNET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(FLIPNET_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -12,10 +12,10 @@ set(FLIPNET_TEST_DEFINITIONS
 # and model cases (blobs from the host's flipnet-export, actions from the target's
 # flipnet-replay). The host tools' own tests, and the HIL bench, run in the host build.
 if(CMAKE_CROSSCOMPILING)
-  set(test_dirs runtime golden tools models can hil control ecu latency targets)
+  set(test_dirs runtime golden tools models can hil control ecu latency targets realtime)
 else()
   set(test_dirs runtime checkpoint export golden tools models sim dbc can hil plant control ecu latency
-      targets)
+      targets realtime fuzz)
 endif()
 foreach(dir ${test_dirs})
   add_subdirectory(${dir})

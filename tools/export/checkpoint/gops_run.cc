@@ -166,7 +166,10 @@ GopsConfig read_gops_config(const std::string& config_path) {
                     ": missing; a GOPS run folder holds config.json next to "
                     "apprfunc/");
   }
-  const std::vector<uint8_t> bytes = read_file_bytes(config_path);
+  return parse_gops_config(read_file_bytes(config_path), config_path);
+}
+
+GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::string& config_path) {
   json root;
   try {
     root = json::parse(bytes.begin(), bytes.end());

@@ -39,6 +39,8 @@ struct GopsRun {
 // number (broadcast to obsv_dim) or a list of obsv_dim numbers; action limits must have
 // action_dim entries. iteration_file is left empty.
 GopsConfig read_gops_config(const std::string& config_path);
+// The same on bytes already read; `config_path` names them in messages.
+GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::string& config_path);
 
 // The apprfunc file to read: `iteration_file` if given (a name inside run_dir/apprfunc/, or a path
 // to an existing file), else apprfunc_<N>.pkl with the highest N. apprfunc_<N>_opt.pkl files

@@ -1,0 +1,13 @@
+#include <cstdio>
+#include <cstdlib>
+
+#include "tests/fuzz/fuzz_input.h"
+
+namespace flipnet::fuzz {
+
+void property_failed(const char* what) {
+  std::fprintf(stderr, "fuzz property failed: %s\n", what);
+  std::abort();
+}
+
+}  // namespace flipnet::fuzz

@@ -1,0 +1,20 @@
+// Fuzz target: a .safetensors file (the 8-byte header length, the JSON header, the data) ->
+// TensorMap. Every tensor read must hold exactly numel values.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tests/fuzz/tool_input.h"
+#include "tools/export/checkpoint/safetensors_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::vector<uint8_t> bytes(data, data + size);
+  flipnet::fuzz::expect_tool_error_or_success([&] {
+    const flipnet::tools::TensorMap tensors =
+        flipnet::tools::read_safetensors(bytes, "fuzz.safetensors");
+    for (const auto& [name, tensor] : tensors) {
+      FLIPNET_FUZZ_REQUIRE(tensor.values.size() == static_cast<size_t>(tensor.numel()));
+    }
+  });
+  return 0;
+}
