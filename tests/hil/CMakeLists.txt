@@ -158,3 +158,30 @@ if(TARGET flipnet-ecu AND TARGET flipnet-plant AND TARGET flipnet-sim)
       RUN_SERIAL TRUE)
   endforeach()
 endif()
+
+# Soak (docs/soak.md): flipnet-ecu against flipnet-plant through the kernel's CAN gateway for 10
+# minutes of simulated time (lock step, faster than real time), with sensor silence, E2E
+# corruption, floods and the link down injected at random from outside (ecu_soak.py; the seed is
+# printed, FLIPNET_SOAK_SEED or --seed repeats it). Hours: run ecu_soak.py with --sim-minutes.
+if(TARGET flipnet-ecu AND TARGET flipnet-plant)
+  add_test(NAME hil.ecu_soak_faults_accounted_and_recovered
+    COMMAND ${can_bench} --timeout 420 -- /usr/bin/python3
+      ${CMAKE_CURRENT_SOURCE_DIR}/ecu_soak.py --ecu $<TARGET_FILE:flipnet-ecu>
+      --plant $<TARGET_FILE:flipnet-plant> --root ${PROJECT_SOURCE_DIR} --sim-minutes 10
+      --work ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  set_tests_properties(hil.ecu_soak_faults_accounted_and_recovered PROPERTIES
+    LABELS "hil;soak" SKIP_RETURN_CODE 77 TIMEOUT 450 RUN_SERIAL TRUE)
+endif()
+# The same soak, shorter, with the ECU under valgrind memcheck: ASan cannot run in UML, so this is
+# the leak check at exit (every heap block freed, no invalid access: exit status 99 otherwise).
+find_program(VALGRIND valgrind)
+if(TARGET flipnet-ecu AND TARGET flipnet-plant AND VALGRIND)
+  add_test(NAME hil.ecu_soak_under_valgrind_frees_everything
+    COMMAND ${can_bench} --timeout 420 -- /usr/bin/python3
+      ${CMAKE_CURRENT_SOURCE_DIR}/ecu_soak.py --ecu $<TARGET_FILE:flipnet-ecu>
+      --plant $<TARGET_FILE:flipnet-plant> --root ${PROJECT_SOURCE_DIR} --sim-minutes 2
+      --ecu-wrapper "${VALGRIND} --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=99"
+      --work ${CMAKE_CURRENT_BINARY_DIR}/soak_valgrind)
+  set_tests_properties(hil.ecu_soak_under_valgrind_frees_everything PROPERTIES
+    LABELS "hil;soak" SKIP_RETURN_CODE 77 TIMEOUT 450 RUN_SERIAL TRUE)
+endif()
