@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs everything flipnet-rt needs to build and test on Debian 12, from Debian's archive.
 # Idempotent: packages already present are not fetched again.
-# Usage: scripts/setup.sh [--torch] [--target aarch64|armhf]... [--static]
+# Usage: scripts/setup.sh [--torch] [--hardening] [--target aarch64|armhf]... [--static]
 #   --torch    also install python3-torch and python3-canmatrix, needed only to regenerate test
 #              fixtures and models.
+#   --hardening  also install the hardening tools (docs/hardening.md): clang-14 with its
+#              libFuzzer and sanitizer runtimes (libclang-rt-14-dev), clang-tidy, cppcheck and
+#              valgrind.
 #   --target   also install a cross build for that ECU target (docs/targets.md): Debian's cross
 #              compiler, qemu-user to run its tests, and the target's libraries through multiarch
 #              (KISS FFT for the runtime; libzip and OpenSSL for the tests that link the exporter).
@@ -27,6 +30,7 @@ static=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --torch) packages+=(python3-torch python3-canmatrix) ;;
+    --hardening) packages+=(clang-14 libclang-rt-14-dev clang-tidy-14 cppcheck valgrind) ;;
     --target)
       [ $# -ge 2 ] || { echo "setup.sh: --target needs aarch64 or armhf" >&2; exit 2; }
       case "$2" in
@@ -39,7 +43,7 @@ while [ $# -gt 0 ]; do
                  "libssl-dev:$arch")
       shift ;;
     --static) static=1 ;;
-    *) echo "setup.sh: unknown option '$1' (known: --torch, --target aarch64|armhf, --static)" >&2
+    *) echo "setup.sh: unknown option '$1' (known: --torch, --hardening, --target aarch64|armhf, --static)" >&2
        exit 2 ;;
   esac
   shift
