@@ -23,12 +23,16 @@ run_one() {
   start=$(date +%s)
   local args=()
   [ -n "$filter" ] && args+=("$filter")
-  if valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
+  # A bound, so that a test that stalls under valgrind's one-thread-at-a-time scheduler fails
+  # the stage instead of holding CI (a spinning two-thread test once did).
+  if timeout --kill-after=30 900 valgrind --tool=memcheck --error-exitcode=99 --leak-check=full \
       --errors-for-leak-kinds=definite,indirect -q \
       "$build/$binary" "${args[@]}" > "$log" 2>&1; then
     echo "memcheck.sh: $name clean in $(( $(date +%s) - start )) s ($(tail -n 2 "$log" | head -n 1))"
   else
-    echo "memcheck.sh: $name FAILED under valgrind (exit $?) after $(( $(date +%s) - start )) s:" >&2
+    local status=$?
+    [ "$status" = 124 ] && echo "memcheck.sh: $name timed out under valgrind (900 s)" >&2
+    echo "memcheck.sh: $name FAILED under valgrind (exit $status) after $(( $(date +%s) - start )) s:" >&2
     tail -n 40 "$log" >&2
     return 1
   fi

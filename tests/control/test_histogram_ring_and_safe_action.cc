@@ -56,8 +56,9 @@ TEST_CASE("one producer and one consumer thread see every item in order", "[ring
   constexpr uint64_t kItems = 2000000;
   std::thread producer([] {
     for (uint64_t i = 0; i < kItems; ++i) {
-      while (!ring.push(i)) {
-      }
+      // Yield while full: under valgrind, which runs one thread at a time, a bare spin holds
+      // the only running slot until its time slice ends, and the test takes minutes or more.
+      while (!ring.push(i)) std::this_thread::yield();
     }
   });
   uint64_t expected = 0;
@@ -67,6 +68,8 @@ TEST_CASE("one producer and one consumer thread see every item in order", "[ring
     if (ring.pop(&v)) {
       in_order = in_order && v == expected;
       ++expected;
+    } else {
+      std::this_thread::yield();
     }
   }
   producer.join();
