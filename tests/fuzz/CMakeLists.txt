@@ -45,15 +45,7 @@ if(TARGET flipnet-export)
   foreach(i RANGE ${last})
     string(JSON name GET "${manifest}" ${i} name)
     string(JSON checkpoint GET "${manifest}" ${i} checkpoint)
-    string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
-    set(args "")
-    if(arg_count GREATER 0)
-      math(EXPR last_arg "${arg_count} - 1")
-      foreach(a RANGE ${last_arg})
-        string(JSON value GET "${manifest}" ${i} export_args ${a})
-        list(APPEND args "${value}")
-      endforeach()
-    endif()
+    flipnet_golden_export_args("${manifest}" ${i} args)
     add_custom_command(OUTPUT ${exported_blobs}/${name}.flip
       COMMAND flipnet-export ${checkpoint} -o ${exported_blobs}/${name}.flip --force ${args}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

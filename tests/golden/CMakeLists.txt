@@ -18,15 +18,7 @@ foreach(i RANGE ${last})
   string(JSON observations GET "${manifest}" ${i} observations)
   string(JSON expected GET "${manifest}" ${i} expected_actions)
   string(JSON tolerance GET "${manifest}" ${i} tolerance)
-  string(JSON arg_count LENGTH "${manifest}" ${i} export_args)
-  set(args "")
-  if(arg_count GREATER 0)
-    math(EXPR last_arg "${arg_count} - 1")
-    foreach(a RANGE ${last_arg})
-      string(JSON value GET "${manifest}" ${i} export_args ${a})
-      list(APPEND args "${value}")
-    endforeach()
-  endif()
+  flipnet_golden_export_args("${manifest}" ${i} args)
   string(REPLACE ";" "|" args_joined "${args}")  # a list cannot cross -D intact
   add_test(NAME golden.${name}
     COMMAND ${CMAKE_COMMAND}

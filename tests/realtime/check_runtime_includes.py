@@ -80,17 +80,5 @@ def check(root):
     return files, failures
 
 
-def main(argv):
-    if len(argv) != 2:
-        sys.exit(__doc__)
-    files, failures = check(argv[1])
-    if not files:
-        sys.exit(f"no .h or .cc under {argv[1]}")
-    for failure in failures:
-        print(failure)
-    print(f"{len(files)} files, {len(failures)} includes off the allowlist")
-    return 1 if failures else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(cxx_text.checker_main(sys.argv, __doc__, check, "includes off the allowlist"))

@@ -2,6 +2,7 @@
 comments, string and character literals blanked (newlines kept, so line numbers stay right)."""
 import pathlib
 import re
+import sys
 
 SOURCE_SUFFIXES = {".h", ".cc"}
 
@@ -53,3 +54,17 @@ def code_only(text):
             out.append(c)
             i += 1
     return "".join(out)
+
+
+def checker_main(argv, usage, check, offences):
+    """The command line of a source checker: `checker.py ROOT`. Prints each failure and a count
+    of files and `offences`; exit 1 if any failed, and a message if ROOT holds no source."""
+    if len(argv) != 2:
+        sys.exit(usage)
+    files, failures = check(argv[1])
+    if not files:
+        sys.exit(f"no .h or .cc under {argv[1]}")
+    for failure in failures:
+        print(failure)
+    print(f"{len(files)} files, {len(failures)} {offences}")
+    return 1 if failures else 0
