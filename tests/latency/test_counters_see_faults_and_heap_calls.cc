@@ -67,6 +67,9 @@ TEST_CASE("fresh pages touched inside the measured steps are counted as page fau
   madvise(mapping, steps * kPage, MADV_NOHUGEPAGE);  // one fault per 4 KiB page, not per 2 MiB
   FreshPages pages{static_cast<unsigned char*>(mapping)};
 
+  // A first run pays for what runs for the first time: under qemu-user the translation of the
+  // measured code faults in qemu's code buffer, in this thread (seen once in 216 target tests).
+  run_steps(loaded, steps, nullptr, nullptr);
   const latency::MeasuredRun quiet = run_steps(loaded, steps, nullptr, nullptr);
   CHECK(quiet.faults.total() == 0);
   const latency::MeasuredRun touched = run_steps(loaded, steps, touch_page, &pages);
