@@ -2,10 +2,12 @@ add_library(flipnet_allocation_counter STATIC support/allocation_counter.cc)
 target_include_directories(flipnet_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flipnet_allocation_counter PUBLIC flipnet_heap_call_counter)
 
-# Tests find committed fixtures under tests/ and the real-world ones in ../shared/fixtures.
+# Tests find their fixtures under tests/: the project's own beside each test folder, the real-world
+# files other projects published in tests/fixtures/third_party (README.md there: provenance, licences).
+set(FLIPNET_THIRD_PARTY_FIXTURES ${PROJECT_SOURCE_DIR}/tests/fixtures/third_party)
 set(FLIPNET_TEST_DEFINITIONS
   FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+  FLIPNET_THIRD_PARTY_FIXTURES="${FLIPNET_THIRD_PARTY_FIXTURES}")
 
 # A cross build (docs/targets.md) runs what runs on the target, under the emulator: the runtime,
 # the CAN codec, the control loop, the port's host tests, the target's programs and the golden
@@ -15,7 +17,7 @@ if(CMAKE_CROSSCOMPILING)
   set(test_dirs runtime golden tools models can hil control ecu latency targets realtime)
 else()
   set(test_dirs runtime checkpoint export golden tools models sim dbc can hil plant control ecu latency
-      targets realtime fuzz)
+      targets realtime fuzz repository)
 endif()
 foreach(dir ${test_dirs})
   add_subdirectory(${dir})

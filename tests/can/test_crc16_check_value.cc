@@ -24,7 +24,7 @@ TEST_CASE("CRC-16/CCITT-FALSE gives the published check value and streams in pie
   const uint16_t first = crc16_ccitt_false(text, 4);
   CHECK(crc16_ccitt_false_update(first, text + 4, 5) == 0x29B1);
   CHECK(crc16_ccitt_false(text, 0) == 0xFFFF);
-  // The note's E2E vector: bytes 11 22 then DataID 0x0141 low, high -> 12201.
+  // cantools' E2E vector (docs/can-codec.md): bytes 11 22 then DataID 0x0141 low, high -> 12201.
   const uint8_t e2e[4] = {0x11, 0x22, 0x41, 0x01};
   CHECK(crc16_ccitt_false(e2e, 4) == 12201);
 }

@@ -1,4 +1,5 @@
-// AUTOSAR E2E Profile 05 against the note's vectors (cantools' tests and recomputed ones) and
+// AUTOSAR E2E Profile 05 against docs/can-codec.md's reference vectors (cantools' tests and
+// recomputed ones) and
 // through every transition of the check's state machine.
 #include <catch2/catch.hpp>
 
@@ -55,7 +56,7 @@ TEST_CASE("E2E P05 protect: cantools' FF EE 22 33 with DataID 321 -> CF EC 22 33
   CHECK(sender.counter == 0x23);
 }
 
-TEST_CASE("E2E P05 protect: the note's DataID 0x1234 frames, counter 0, 1, 255 and the wrap",
+TEST_CASE("E2E P05 protect: the DataID 0x1234 reference frames, counter 0, 1, 255 and the wrap",
           "[e2e]") {
   const E2eP05Config config = config_of(0x1234, 8);
   E2eP05ProtectState sender;  // ProtectInit: counter 0

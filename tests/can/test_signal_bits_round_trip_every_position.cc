@@ -1,7 +1,7 @@
 // Every start bit and length that fit an 8-byte and a 64-byte payload, both byte orders, with raw
 // values at the extremes: write then read gives the value back, the payload equals a bit-by-bit
-// model written from the note's rules (Intel: bit i at start + i; Motorola: from the MSB at start,
-// next = b - 1 unless b % 8 == 0, then b + 15), and no bit outside the signal changes.
+// model written from docs/can-codec.md's rules (Intel: bit i at start + i; Motorola: from the MSB
+// at start, next = b - 1 unless b % 8 == 0, then b + 15), and no bit outside the signal changes.
 #include <catch2/catch.hpp>
 
 #include <cstring>

@@ -1,4 +1,4 @@
-// The golden vectors of ../shared/notes/can-signals.md section 2, the first being cantools' own
+// The bit-layout reference vectors of docs/can-codec.md, the first being cantools' own
 // expectation for motohawk.dbc, encoded into a zeroed payload and decoded back.
 #include <catch2/catch.hpp>
 

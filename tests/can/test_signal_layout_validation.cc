@@ -18,7 +18,7 @@ ErrorCode code_of(const SignalLayout& s, size_t payload_length = 8) {
 }
 }  // namespace
 
-TEST_CASE("a signal must fit the payload by the note's rules", "[signal_layout]") {
+TEST_CASE("a signal must fit the payload by the Intel and Motorola fit rules", "[signal_layout]") {
   // Intel: start + length <= 8L.
   CHECK(code_of(make_signal(0, 64, kIntel, false)) == ErrorCode::kOk);
   CHECK(code_of(make_signal(1, 64, kIntel, false)) == ErrorCode::kSignalOutsidePayload);

@@ -1,5 +1,5 @@
 # Tests of the exporter's checkpoint readers. Fixtures: fixtures/ (made by make_fixtures.py,
-# committed) and the real GOPS runs in ../shared/fixtures next to the project root.
+# committed) and the real GOPS runs in tests/fixtures/third_party/gops.
 add_executable(test_checkpoint
   test_main.cc
   test_checkpoint_reader.cc
@@ -17,6 +17,6 @@ target_include_directories(test_checkpoint PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(test_checkpoint PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_checkpoint PRIVATE
   FLIPNET_CHECKPOINT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-  FLIPNET_SHARED_FIXTURES="${PROJECT_SOURCE_DIR}/../shared/fixtures")
+  FLIPNET_THIRD_PARTY_FIXTURES="${FLIPNET_THIRD_PARTY_FIXTURES}")
 target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint libzip::zip Catch2::Catch2)
 catch_discover_tests(test_checkpoint WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,4 +1,4 @@
-// GOPS run folders: the two real runs from ../shared/fixtures, the multi-iteration fixture
+// GOPS run folders: the two real runs in tests/fixtures/third_party, the multi-iteration fixture
 // (highest iteration, _opt files, explicit choice) and clear errors for broken config files.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -15,7 +15,7 @@ using Catch::Contains;
 namespace fs = std::filesystem;
 
 TEST_CASE("GOPS: DDPG gym_pendulum run") {
-  const GopsRun run = read_gops_run(test::shared_fixture("gops/ddpg_gym_pendulum"));
+  const GopsRun run = read_gops_run(test::third_party_fixture("gops/ddpg_gym_pendulum"));
   const GopsConfig& c = run.config;
   CHECK(c.obs_dim == 3);
   CHECK(c.action_dim == 1);
@@ -49,7 +49,7 @@ TEST_CASE("GOPS: DDPG gym_pendulum run") {
 }
 
 TEST_CASE("GOPS: INFADP veh3dofconti run with per-observation obs_scale") {
-  const GopsRun run = read_gops_run(test::shared_fixture("gops/infadp_veh3dofconti"));
+  const GopsRun run = read_gops_run(test::third_party_fixture("gops/infadp_veh3dofconti"));
   const GopsConfig& c = run.config;
   CHECK(c.obs_dim == 26);
   CHECK(c.action_dim == 2);

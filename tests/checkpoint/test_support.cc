@@ -17,8 +17,8 @@ std::string fixture(const std::string& name) {
   return std::string(FLIPNET_CHECKPOINT_FIXTURES) + "/" + name;
 }
 
-std::string shared_fixture(const std::string& name) {
-  return std::string(FLIPNET_SHARED_FIXTURES) + "/" + name;
+std::string third_party_fixture(const std::string& name) {
+  return std::string(FLIPNET_THIRD_PARTY_FIXTURES) + "/" + name;
 }
 
 const nlohmann::json& expected_json() {

@@ -13,8 +13,8 @@
 
 namespace flipnet::tools::test {
 
-std::string fixture(const std::string& name);         // tests/checkpoint/fixtures/<name>
-std::string shared_fixture(const std::string& name);  // ../shared/fixtures/<name>
+std::string fixture(const std::string& name);              // tests/checkpoint/fixtures/<name>
+std::string third_party_fixture(const std::string& name);  // tests/fixtures/third_party/<name>
 
 // fixtures/expected.json, parsed once.
 const nlohmann::json& expected_json();

@@ -1,5 +1,5 @@
 # Tests of the DBC reader (tools/dbc): unit tests (test_dbc, Catch2) against the production DBC
-# files in ../shared/fixtures/dbc, canmatrix's summaries of them in fixtures/ (written by
+# files in tests/fixtures/third_party/dbc, canmatrix's summaries of them in fixtures/ (written by
 # make_reference.py, committed) and DBC texts written in the tests; and flipnet-dbc's CLI.
 if(NOT TARGET flipnet_dbc)
   return()
@@ -27,5 +27,5 @@ catch_discover_tests(test_dbc TEST_PREFIX "dbc.")
 
 add_test(NAME dbc_cli.listing_errors_and_strict
   COMMAND ${CMAKE_COMMAND} -DDBC_TOOL=$<TARGET_FILE:flipnet-dbc>
-    -DFIXTURES=${PROJECT_SOURCE_DIR}/../shared/fixtures/dbc
+    -DFIXTURES=${FLIPNET_THIRD_PARTY_FIXTURES}/dbc
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dbc_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/dbc_cli.cmake)

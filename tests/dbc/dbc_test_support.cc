@@ -7,8 +7,8 @@
 
 namespace flipnet::tools::test {
 
-std::string shared_dbc(const std::string& name) {
-  return std::string(FLIPNET_SHARED_FIXTURES) + "/dbc/" + name;
+std::string production_dbc(const std::string& name) {
+  return std::string(FLIPNET_THIRD_PARTY_FIXTURES) + "/dbc/" + name;
 }
 
 std::string reference_json(const std::string& name) {

@@ -11,7 +11,7 @@ namespace flipnet::tools::test {
 // The DBC files in tests read are named "test.dbc" in messages.
 inline constexpr const char* kTestFile = "test.dbc";
 
-std::string shared_dbc(const std::string& name);      // ../shared/fixtures/dbc/<name>
+std::string production_dbc(const std::string& name);  // tests/fixtures/third_party/dbc/<name>
 std::string reference_json(const std::string& name);  // tests/dbc/fixtures/<name>
 
 DbcDatabase parse(const std::string& text);

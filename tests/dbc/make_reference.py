@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes tests/dbc/fixtures/<name>.json: canmatrix's reading of each ../shared/fixtures/dbc file.
+"""Writes tests/dbc/fixtures/<name>.json: canmatrix's reading of each tests/fixtures/third_party/dbc file.
 
 Run by hand with Debian's python3-canmatrix (apt-get install python3-canmatrix; cantools is not in
 Debian 12): /usr/bin/python3 tests/dbc/make_reference.py

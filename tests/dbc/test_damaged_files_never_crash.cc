@@ -37,7 +37,7 @@ bool parses(const std::string& text) {
 
 TEST_CASE("damage: truncations and changed bytes of a production file never crash") {
   // mazda_2017.dbc: both byte orders, value tables, comments, a missing ';' at its end.
-  const std::string original = read_text(shared_dbc("mazda_2017.dbc"));
+  const std::string original = read_text(production_dbc("mazda_2017.dbc"));
   REQUIRE(parses(original));
   std::mt19937 random(20250101);
   size_t refused = 0;

@@ -38,7 +38,7 @@ TEST_CASE("find_signal: an ambiguous name lists every MESSAGE.SIGNAL") {
   CHECK_THROWS_WITH(find_signal(db, "Speed"),
                     "test.dbc: signal 'Speed' is in 3 messages; name one of WheelFront.Speed, "
                     "WheelRear.Speed, WheelExt.Speed");
-  const DbcDatabase tesla = read_dbc_file(shared_dbc("tesla_can.dbc"));
+  const DbcDatabase tesla = read_dbc_file(production_dbc("tesla_can.dbc"));
   CHECK_THROWS_WITH(find_signal(tesla, "EPAS_torsionBarTorque"),
                     Catch::Contains("signal 'EPAS_torsionBarTorque' is in 2 messages; name one "
                                     "of EPAS_sysStatus.EPAS_torsionBarTorque, "

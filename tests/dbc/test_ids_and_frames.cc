@@ -1,4 +1,4 @@
-// Message ids and frames: bit 31 of the DBC id marks a 29-bit id (the note, section 1), numbers
+// Message ids and frames: bit 31 of the DBC id marks a 29-bit id (docs/dbc.md), numbers
 // that cannot be CAN ids are flagged, CANdb++'s pseudo message is skipped, and frame lengths are
 // checked against classic CAN and CAN FD (section 3).
 #include <catch2/catch.hpp>
@@ -104,11 +104,11 @@ TEST_CASE("frames: lengths beyond 8 bytes need CAN FD and FD has fixed lengths")
 }
 
 TEST_CASE("frames: every production file's messages are where the text puts them") {
-  const DbcDatabase vw = read_dbc_file(shared_dbc("vw_mqb.dbc"));
+  const DbcDatabase vw = read_dbc_file(production_dbc("vw_mqb.dbc"));
   size_t extended = 0;
   for (const DbcMessage& message : vw.messages) extended += message.extended ? 1 : 0;
   CHECK(extended == 12);  // KN_* and NMH_*: 0x17F000xx and 0x1B0000xx
-  const DbcDatabase esr = read_dbc_file(shared_dbc("ESR.dbc"));
+  const DbcDatabase esr = read_dbc_file(production_dbc("ESR.dbc"));
   CHECK(esr.messages.front().line > 0);
   for (const DbcMessage& message : esr.messages) CHECK(!message.pseudo_id);
 }

@@ -1,4 +1,4 @@
-// Multiplexed signals are read and marked (the note, section 4): M is the switch, mN is present
+// Multiplexed signals are read and marked (docs/dbc.md): M is the switch, mN is present
 // while the switch is N, mNM is both, and SG_MUL_VAL_ names the switch and its value ranges.
 // Decoding by switch value is the binding step's job.
 #include <catch2/catch.hpp>
@@ -61,10 +61,10 @@ TEST_CASE("mux: the production files' multiplexed messages") {
       for (const DbcSignal& signal : message.signals) n += signal.mux_role == role ? 1 : 0;
     return n;
   };
-  const DbcDatabase db = read_dbc_file(shared_dbc("tesla_can.dbc"));
+  const DbcDatabase db = read_dbc_file(production_dbc("tesla_can.dbc"));
   CHECK(count(db, DbcMuxRole::kSwitch) == 2);
   CHECK(count(db, DbcMuxRole::kMultiplexed) == 36);
-  const DbcDatabase vw = read_dbc_file(shared_dbc("vw_mqb.dbc"));
+  const DbcDatabase vw = read_dbc_file(production_dbc("vw_mqb.dbc"));
   CHECK(count(vw, DbcMuxRole::kSwitch) == 1);
   CHECK(count(vw, DbcMuxRole::kMultiplexed) == 21);
   CHECK(signal_of(db, "UI_autopilotControl.UI_autopilotControlIndex").mux_role ==

@@ -1,7 +1,7 @@
-// Every production DBC in ../shared/fixtures/dbc is read without an error and agrees with an
-// independent reader, canmatrix (tests/dbc/make_reference.py wrote its summaries), message by
+// Every production DBC in tests/fixtures/third_party/dbc is read without an error and agrees with
+// an independent reader, canmatrix (tests/dbc/make_reference.py wrote its summaries), message by
 // message and signal by signal. Where canmatrix departs from the DBC text the test says so and
-// holds flipnet to the rule of ../shared/notes/can-signals.md instead:
+// holds flipnet to the DBC text as CANdb++ and cantools read it instead (docs/dbc.md):
 //   1. A BO_ id without bit 31 that does not fit 29 bits (toyota_2017_ref_pt.dbc's 0x40SSxxxx
 //      sub-frames): canmatrix throws on the BO_ line and adds the SG_ lines that follow to the
 //      message before it. Rule: bit 31 alone marks a 29-bit id; anything else above 0x7FF is not
@@ -134,10 +134,10 @@ void compare_signal(const DbcSignal& ours, const json& ref, bool values_dropped_
   }
 }
 
-// Compares ../shared/fixtures/dbc/<name>.dbc with tests/dbc/fixtures/<name>.json.
+// Compares tests/fixtures/third_party/dbc/<name>.dbc with tests/dbc/fixtures/<name>.json.
 Counts compare_fixture(const std::string& name) {
   const std::string dbc_name = name + ".dbc";
-  const DbcDatabase db = read_dbc_file(shared_dbc(dbc_name));
+  const DbcDatabase db = read_dbc_file(production_dbc(dbc_name));
   const json ref = load_json(reference_json(name + ".json"));
   REQUIRE(ref.at("file").get<std::string>() == dbc_name);
   Counts counts;
@@ -206,7 +206,7 @@ Counts compare_fixture(const std::string& name) {
   // canmatrix's node list: BU_ plus every transmitter and receiver, without Vector__XXX and,
   // disagreement 4, without one-letter names nor, disagreement 6, the BU_ names written on the
   // lines after "BU_:" (tesla_can.dbc lists one a line; canmatrix reads the BU_ line only).
-  const int bu_line = line_starting_with(shared_dbc(dbc_name), "BU_:");
+  const int bu_line = line_starting_with(production_dbc(dbc_name), "BU_:");
   std::set<std::string> nodes;
   for (const DbcNode& node : db.nodes)
     if (node.line == bu_line) nodes.insert(node.name);
@@ -255,8 +255,8 @@ TEST_CASE("reference: totals over all fixtures") {
   CHECK(total.rejected_by_reference == 29);
 }
 
-TEST_CASE("reference: what canmatrix gets wrong is read by the note's rules") {
-  const DbcDatabase toyota = read_dbc_file(shared_dbc("toyota_2017_ref_pt.dbc"));
+TEST_CASE("reference: what canmatrix gets wrong is read as the DBC text says") {
+  const DbcDatabase toyota = read_dbc_file(production_dbc("toyota_2017_ref_pt.dbc"));
   size_t pseudo = 0;
   for (const DbcMessage& message : toyota.messages) pseudo += message.pseudo_id ? 1 : 0;
   CHECK(toyota.messages.size() == 143);
@@ -271,7 +271,7 @@ TEST_CASE("reference: what canmatrix gets wrong is read by the note's rules") {
   CHECK(sub_frame.pseudo_id);
   CHECK(!sub_frame.extended);
 
-  const DbcDatabase mazda = read_dbc_file(shared_dbc("mazda_2017.dbc"));
+  const DbcDatabase mazda = read_dbc_file(production_dbc("mazda_2017.dbc"));
   const DbcSignal& left = signal_of(mazda, "BSM.LEFT_BS_STATUS");
   CHECK(left.value_descriptions ==
         std::map<int64_t, std::string>{
@@ -280,7 +280,7 @@ TEST_CASE("reference: what canmatrix gets wrong is read by the note's rules") {
             {2, "Object detected in left blindspot with blinker - warning"}});
   CHECK(has_warning(mazda, "mazda_2017.dbc:790: missing ';' after VAL_ 1143 LEFT_BS_STATUS"));
 
-  const DbcDatabase vw = read_dbc_file(shared_dbc("vw_mqb.dbc"));
+  const DbcDatabase vw = read_dbc_file(production_dbc("vw_mqb.dbc"));
   std::set<std::string> one_letter;
   for (const DbcNode& node : vw.nodes)
     if (node.name.size() == 1) one_letter.insert(node.name);

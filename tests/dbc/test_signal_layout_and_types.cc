@@ -1,4 +1,4 @@
-// The signal layout as the note defines it (section 2): 1 = Intel with the LSB as start, 0 =
+// The signal layout as docs/can-codec.md defines it: 1 = Intel with the LSB as start, 0 =
 // Motorola with the MSB as start; the fit check at the message's length; IEEE float signals; the
 // numbers of the SG_ line read exactly.
 #include <catch2/catch.hpp>
@@ -16,7 +16,7 @@
 namespace flipnet::tools::test {
 namespace {
 
-// The note's extraction formulas, written here independently of the reader: raw bits of an
+// docs/can-codec.md's extraction formulas, written here independently of the reader: raw bits of an
 // 8-byte payload for a parsed signal, sign-extended if signed.
 int64_t extract(const DbcSignal& signal, const std::vector<uint8_t>& payload) {
   uint64_t le = 0, be = 0;
@@ -42,8 +42,8 @@ double physical(const DbcSignal& signal, const std::vector<uint8_t>& payload) {
 
 }  // namespace
 
-TEST_CASE("layout: the note's golden payloads decode through the parsed signals") {
-  // cantools' motohawk.dbc, the note's first two rows, and its three single-signal rows.
+TEST_CASE("layout: the reference payloads decode through the parsed signals") {
+  // cantools' motohawk.dbc, the first two reference rows, and the three single-signal rows.
   const DbcDatabase db = parse(
       "BO_ 496 ExampleMessage: 8 PCM1\n"
       " SG_ Enable : 7|1@0+ (1,0) [0|0] \"-\" Vector__XXX\n"
@@ -96,8 +96,8 @@ TEST_CASE("layout: a signal fits if start + length (Intel) or n + length (Motoro
 
 TEST_CASE("layout: a signal outside its message is kept with a defect that find_signal raises") {
   // The one such signal in the fixtures.
-  const DbcDatabase db = read_dbc_file(shared_dbc("mazda_2017.dbc"));
-  const std::string expected = shared_dbc("mazda_2017.dbc") +
+  const DbcDatabase db = read_dbc_file(production_dbc("mazda_2017.dbc"));
+  const std::string expected = production_dbc("mazda_2017.dbc") +
                                ":290: signal 'NEW_SIGNAL_4' (Motorola, MSB at bit 56, 5 bits) "
                                "does not fit message 'HVAC' of 8 bytes: it needs 9 bytes";
   CHECK(signal_of(db, "HVAC.NEW_SIGNAL_4").defect == expected);
@@ -106,7 +106,7 @@ TEST_CASE("layout: a signal outside its message is kept with a defect that find_
   CHECK(find_signal(db, "HVAC.NEW_SIGNAL_3").signal->defect.empty());
   size_t defects = 0;
   for (const char* name : {"ESR", "mazda_2017", "tesla_can", "toyota_2017_ref_pt", "vw_mqb"}) {
-    const DbcDatabase other = read_dbc_file(shared_dbc(std::string(name) + ".dbc"));
+    const DbcDatabase other = read_dbc_file(production_dbc(std::string(name) + ".dbc"));
     for (const DbcMessage& message : other.messages)
       for (const DbcSignal& signal : message.signals) defects += signal.defect.empty() ? 0 : 1;
   }

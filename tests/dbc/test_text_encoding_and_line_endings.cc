@@ -94,7 +94,7 @@ TEST_CASE("encoding: Latin-1 text becomes UTF-8, UTF-8 stays as it is") {
 }
 
 TEST_CASE("encoding: the production file with UTF-8 comments reads them as written") {
-  const DbcDatabase db = read_dbc_file(shared_dbc("vw_mqb.dbc"));
+  const DbcDatabase db = read_dbc_file(production_dbc("vw_mqb.dbc"));
   CHECK(signal_of(db, "Kombi_03.KBI_Tankfuellstand_Prozent").comment ==
         "Tankf\xC3\xBCllstand in %");
   CHECK(signal_of(db, "Kombi_03.KBI_Reifenumfang_Sekundaer").comment ==
@@ -118,7 +118,7 @@ TEST_CASE("encoding: escapes, // comments and a read through a file with BOM and
 }
 
 TEST_CASE("encoding: an unreadable file is an error naming it") {
-  const std::string missing = shared_dbc("no_such_file.dbc");
+  const std::string missing = production_dbc("no_such_file.dbc");
   try {
     read_dbc_file(missing);
     FAIL("no error");

@@ -53,7 +53,7 @@ set(cli ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli})
 file(WRITE ${cli}/garbage.bin "this is not a checkpoint, nor a blob: just some text, long enough to fill a blob header\n")
 set(exporter $<TARGET_FILE:flipnet-export>)
-set(gops_runs ${PROJECT_SOURCE_DIR}/../shared/fixtures/gops)  # real GOPS runs, if present
+set(gops_runs ${FLIPNET_THIRD_PARTY_FIXTURES}/gops)  # the real GOPS runs
 
 function(export_cli name)
   cmake_parse_arguments(T "" "EXPECT;FIXTURE" "ARGS;NEEDS" ${ARGN})
@@ -99,12 +99,10 @@ export_cli("export_lipsnet_with_defaults" EXPECT "wrote lipsnet.flip: lipsnet"
   ARGS lipsnet.safetensors -o lipsnet.flip --force NEEDS cli_checkpoints)
 export_cli("export_1_d_flipnet_with_obs_len" EXPECT "wrote flipnet1d.flip: flipnet .*obs_len 6"
   ARGS flipnet1d.safetensors -o flipnet1d.flip --activation relu --obs-len 6 --force NEEDS cli_checkpoints)
-if(EXISTS ${gops_runs}/ddpg_gym_pendulum/config.json)
-  export_cli("export_a_gops_run" EXPECT "wrote pendulum.flip: mlp .*prefix 'policy.'.*action_dim 1"
-    ARGS ${gops_runs}/ddpg_gym_pendulum -o pendulum.flip --force)
-  export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
-    ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
-endif()
+export_cli("export_a_gops_run" EXPECT "wrote pendulum.flip: mlp .*prefix 'policy.'.*action_dim 1"
+  ARGS ${gops_runs}/ddpg_gym_pendulum -o pendulum.flip --force)
+export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
+  ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
 
 export_cli_error("no_arguments" EXPECT "no checkpoint given")
 export_cli_error("missing_checkpoint" EXPECT "no_such_file.pt" ARGS no_such_file.pt -o x.flip)

@@ -1,6 +1,7 @@
 // Send side, end to end: the bound blob's ActionFrames turn actions into the exact payloads the
-// note's golden vectors give (Torque 7|16@0+ = 0x1234 -> 12 34), clamp and report what does not
-// fit, and protect SteerRequest with E2E P05, whose CRC is recomputed here bit by bit.
+// bit-layout reference vectors of docs/can-codec.md give (Torque 7|16@0+ = 0x1234 -> 12 34), clamp
+// and report what does not fit, and protect SteerRequest with E2E P05, whose CRC is recomputed here
+// bit by bit.
 #include <catch2/catch.hpp>
 
 #include <cmath>

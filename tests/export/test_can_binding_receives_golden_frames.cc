@@ -1,5 +1,5 @@
 // Receive side, end to end: binding.dbc bound by the real exporter, the blob prepared by the
-// runtime, and the note's golden frames (../shared/notes/can-signals.md sections 2 and 5) fed to
+// runtime, and the reference frames of docs/can-codec.md (bit layout and E2E) fed to
 // ObservationSlots: decoded slots, receive times, timeouts of 3 cycle times, and E2E verdicts.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-// The real GOPS runs in shared/fixtures/gops (read by helper-1's reader) export to blobs whose
-// reference action is the GOPS DetermPolicy formula computed here from the raw tensors.
+// The real GOPS runs in tests/fixtures/third_party/gops export to blobs whose reference action is
+// the GOPS DetermPolicy formula computed here from the raw tensors.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -7,10 +7,6 @@
 
 #include "tools/export/exporter.h"
 #include "tools/export/reference_policy.h"
-
-#ifndef FLIPNET_SHARED_FIXTURES
-#define FLIPNET_SHARED_FIXTURES "../shared/fixtures"
-#endif
 
 namespace flipnet::tools {
 namespace {
@@ -42,11 +38,8 @@ std::vector<double> gops_determ_policy(const TensorMap& t, std::vector<double> x
 
 TEST_CASE("GOPS DDPG pendulum and INFADP vehicle runs export and match DetermPolicy") {
   for (const char* run : {"ddpg_gym_pendulum", "infadp_veh3dofconti"}) {
-    const std::string dir = std::string(FLIPNET_SHARED_FIXTURES) + "/gops/" + run;
-    if (!exists(dir)) {
-      WARN("fixture " << dir << " not found; skipped");
-      continue;
-    }
+    const std::string dir = std::string(FLIPNET_THIRD_PARTY_FIXTURES) + "/gops/" + run;
+    REQUIRE(exists(dir));
     INFO(run);
     ExportOptions o;
     o.input = dir;

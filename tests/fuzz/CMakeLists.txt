@@ -3,7 +3,7 @@
 #    fuzz-<target>, linked with libFuzzer, and ctest runs each for FLIPNET_FUZZ_SECONDS.
 #  - In every other build with tests, fuzz-replay-<target> runs the seed corpus and the committed
 #    regression inputs (regressions/<target>/) through the same function, as ordinary tests.
-set(fuzz_shared ${PROJECT_SOURCE_DIR}/../shared/fixtures)
+set(fuzz_third_party ${PROJECT_SOURCE_DIR}/tests/fixtures/third_party)
 set(fuzz_seed_root ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -21,7 +21,7 @@ function(flipnet_fuzz_seeds target)
       if(bytes GREATER 131072)
         continue()
       endif()
-      file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR}/.. ${f})
+      file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${f})
       string(REGEX REPLACE "[/.]" "_" name "${name}")
       configure_file(${f} ${dir}/${name} COPYONLY)
     endforeach()
@@ -30,7 +30,7 @@ endfunction()
 
 set(torch_zips ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/*.pt
     ${PROJECT_SOURCE_DIR}/tests/golden/cases/*.pt ${PROJECT_SOURCE_DIR}/models/*.pt
-    ${fuzz_shared}/gops/*.pkl ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/*.pkl)
+    ${fuzz_third_party}/gops/*.pkl ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/*.pkl)
 flipnet_fuzz_seeds(blob ${PROJECT_SOURCE_DIR}/models/*.flip)
 flipnet_fuzz_seeds(blob-structured ${PROJECT_SOURCE_DIR}/models/*.flip)
 # More blob seeds: the golden cases (1-2 KB each: every architecture, filter, norm, output map and
@@ -56,9 +56,9 @@ if(TARGET flipnet-export)
 endif()
 flipnet_fuzz_seeds(torch-zip ${torch_zips})
 flipnet_fuzz_seeds(safetensors ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/*.safetensors)
-flipnet_fuzz_seeds(gops-config ${fuzz_shared}/gops/*/config.json
+flipnet_fuzz_seeds(gops-config ${fuzz_third_party}/gops/*/config.json
                    ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/config.json)
-flipnet_fuzz_seeds(dbc ${fuzz_shared}/dbc/*.dbc ${PROJECT_SOURCE_DIR}/tests/dbc/fixtures/*.dbc
+flipnet_fuzz_seeds(dbc ${fuzz_third_party}/dbc/*.dbc ${PROJECT_SOURCE_DIR}/tests/dbc/fixtures/*.dbc
                    ${PROJECT_SOURCE_DIR}/models/*.dbc)
 flipnet_fuzz_seeds(observation-csv ${PROJECT_SOURCE_DIR}/models/*observations.csv
                    ${PROJECT_SOURCE_DIR}/tests/golden/cases/*observations.csv)

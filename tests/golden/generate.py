@@ -12,8 +12,8 @@ For every case it writes
   cases/<case>/<checkpoint>        torch.save(state_dict) file, safetensors file or a GOPS run folder
   cases/<case>/observations.csv    one row per step, obs_dim values, '%.9g' of float32 values
   cases/<case>/expected_actions.csv one row per step, action_dim values, '%.17g'
-and one manifest entry (see README.md). The two real GOPS runs live in ../shared/fixtures/gops and are
-referenced, not copied.
+and one manifest entry (see README.md). The two real GOPS runs live in tests/fixtures/third_party/gops
+and are referenced, not copied.
 
 Reference = the PyTorch module converted to float64 (module.double(), eval, no grad) run on the
 window built exactly as docs/policy-semantics.md says, one forward per step; inputs are the float32
@@ -40,7 +40,7 @@ import torch.nn.functional as F
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = ROOT / "tests" / "golden"
 CASES = GOLDEN / "cases"
-GOPS_REAL = ROOT.parent / "shared" / "fixtures" / "gops"
+GOPS_REAL = ROOT / "tests" / "fixtures" / "third_party" / "gops"
 
 torch.set_num_threads(1)  # reproducible reductions
 
@@ -736,7 +736,7 @@ def build_cases():
         pol = GopsDetermPolicy(pi, [0.0] * cfg["action_dim"], [0.0] * cfg["action_dim"])
         pol.load_state_dict({k[len("policy."):]: v for k, v in sd.items() if k.startswith("policy.")})
         obs = sampler(rng).astype(np.float32)
-        ck = "../shared/fixtures/gops/" + folder
+        ck = "tests/fixtures/third_party/gops/" + folder
         emit(name, ck, [], pol, obs, scale=cfg.get("obs_scale"), shift=cfg.get("obs_shift"), description=desc,
              extra={"arch": "gops", "func_type": "MLP", "iterations": sorted(pkls), "squash": True,
                     "output_map": "limits"})
@@ -749,13 +749,10 @@ def build_cases():
         sc = np.array(json.loads((GOPS_REAL / "infadp_veh3dofconti" / "config.json").read_text())["obs_scale"])
         return rng.uniform(-1.0, 1.0, (50, sc.size)) / sc  # network input (o * scale) in [-1, 1]
 
-    if GOPS_REAL.is_dir():
-        real_gops("gops_ddpg_gym_pendulum", "ddpg_gym_pendulum", pendulum,
-                  "real GOPS DDPG pendulum run (apprfunc_8000.pkl), relu 64x64, limits +-2; obs [cos, sin, thdot]")
-        real_gops("gops_infadp_veh3dofconti", "infadp_veh3dofconti", veh3dof,
-                  "real GOPS INFADP veh3dofconti run (apprfunc_4000.pkl), 26-dim obs with obs_scale from config")
-    else:
-        print("warning: ../shared/fixtures/gops missing; real GOPS cases skipped", file=sys.stderr)
+    real_gops("gops_ddpg_gym_pendulum", "ddpg_gym_pendulum", pendulum,
+              "real GOPS DDPG pendulum run (apprfunc_8000.pkl), relu 64x64, limits +-2; obs [cos, sin, thdot]")
+    real_gops("gops_infadp_veh3dofconti", "infadp_veh3dofconti", veh3dof,
+              "real GOPS INFADP veh3dofconti run (apprfunc_4000.pkl), 26-dim obs with obs_scale from config")
 
 
 def main():

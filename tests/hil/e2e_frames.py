@@ -1,5 +1,5 @@
 """CAN payload helpers of the HIL peers, written from the DBC and AUTOSAR rules, not from the
-runtime's code (../shared/notes/can-signals.md): Intel/Motorola bit placement, physical <-> raw,
+runtime's code (docs/can-codec.md): Intel/Motorola bit placement, physical <-> raw,
 and AUTOSAR E2E Profile 05 (CRC-16/CCITT-FALSE over the data after the CRC, then the DataID)."""
 
 
@@ -61,7 +61,7 @@ def put_motorola(payload, start, length, raw):
 
 
 def self_check():
-    """CRC-16/CCITT-FALSE's check value and the note's DataID 0x1234 vector (counter 1)."""
+    """CRC-16/CCITT-FALSE's check value and the DataID 0x1234 reference vector of docs/can-codec.md (counter 1)."""
     assert crc16_ccitt_false(b"123456789") == 0x29B1
     p = bytearray([0, 0, 0, 0x11, 0x22, 0x33, 0x44, 0x55])
     e2e_p05_protect(p, 1, 0x1234)

@@ -184,7 +184,7 @@ TEST_CASE(
     INFO("cansend " << text);
     REQUIRE(run_peer({"cansend", iface, text}, 10000) == 0);
   }
-  // BrakeStatus: the note's E2E vector (DataID 0x1234, counter 0), BrakePressure raw 0x2211 =
+  // BrakeStatus: the E2E reference vector (DataID 0x1234, counter 0), BrakePressure raw 0x2211 =
   // 8721 -> 8721 * 0.5 - 10 = 4350.5. ChassisFd: YawRate raw 0x8000 -> -327.68, Speed raw 0xFFF
   // at bit 84 -> 4095 * 0.05 + 2 = 206.75.
   REQUIRE(run_peer({"cansend", iface, "100#2108001122334455"}, 10000) == 0);

@@ -45,7 +45,7 @@ void parse_order_and_sign(DbcCursor& cursor, DbcSignal& signal) {
   }
   if (word.size() != 2 || (word[0] != '0' && word[0] != '1') || (word[1] != '+' && word[1] != '-'))
     cursor.fail(what);
-  // 1 = Intel, 0 = Motorola, as CANdb++ and cantools read it (the note, section 1).
+  // 1 = Intel, 0 = Motorola, as CANdb++ and cantools read it (docs/dbc.md).
   signal.byte_order = word[0] == '1' ? DbcByteOrder::kIntel : DbcByteOrder::kMotorola;
   signal.is_signed = word[1] == '-';
   cursor.next();

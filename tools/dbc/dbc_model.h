@@ -24,7 +24,7 @@ struct DbcMuxRange {
 struct DbcSignal {
   std::string name;
   // As written in the SG_ line: Intel counts the LSB, Motorola the MSB, both in the numbering
-  // b = 8 * byte + bit_in_byte (../shared/notes/can-signals.md section 2; dbc_signal_layout.h).
+  // b = 8 * byte + bit_in_byte (docs/can-codec.md; dbc_signal_layout.h).
   uint32_t start_bit = 0;
   uint32_t length = 0;  // 1..64 bits
   DbcByteOrder byte_order = DbcByteOrder::kIntel;

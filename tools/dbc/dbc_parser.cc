@@ -100,7 +100,7 @@ void parse_statement(DbcParseState& state) {
   }
 }
 
-// Lengths a frame can have (the note, section 3): 0-8 classic, 12..64 in steps only for FD.
+// Lengths a frame can have (docs/can-codec.md, CanFrame): 0-8 classic, 12..64 in steps only for FD.
 void check_frame_lengths(DbcParseState& state) {
   for (const DbcMessage& message : state.db.messages) {
     const uint32_t n = message.length;

@@ -1,4 +1,4 @@
-// Where a signal's bits are in the payload, by the rules of ../shared/notes/can-signals.md
+// Where a signal's bits are in the payload, by the rules of docs/can-codec.md
 // section 2. Bit b = 8 * byte + bit_in_byte, bit 0 the LSB of byte 0.
 //   Intel (@1):    start is the LSB; bits start .. start + length - 1.
 //   Motorola (@0): start is the MSB; towards the LSB the bit number falls within a byte and

@@ -1,5 +1,5 @@
-// Which kind of checkpoint a file is, told from its first bytes (checkpoint-formats.md section 1),
-// never from its extension: GOPS saves zips as .pkl, and people rename files.
+// Which kind of checkpoint a file is, told from its first bytes (docs/checkpoint-formats.md section
+// 1), never from its extension: GOPS saves zips as .pkl, and people rename files.
 #pragma once
 
 #include <cstdint>

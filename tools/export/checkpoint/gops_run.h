@@ -1,4 +1,4 @@
-// A GOPS training run folder (checkpoint-formats.md section 6): config.json plus
+// A GOPS training run folder (docs/checkpoint-formats.md section 6): config.json plus
 // apprfunc/apprfunc_<iteration>.pkl, each a torch.save zip of the whole ApproxContainer.
 #pragma once
 

@@ -1,6 +1,6 @@
 // A small restricted unpickler for torch.save's data.pkl. Hand-written: no C++ library reads
 // pickles without executing them. It never calls anything; the few callables a state dict needs
-// (checkpoint-formats.md section 4) are recognised by name and turned into inert values, every
+// (docs/checkpoint-formats.md section 4) are recognised by name and turned into inert values, every
 // other GLOBAL is refused. Input is untrusted: every read is bounds-checked and the value, stack,
 // mark and memo counts are capped, so hostile bytes give a ToolError, never a crash or a hang.
 #pragma once

@@ -1,5 +1,5 @@
-// safetensors files (checkpoint-formats.md section 5): u64 LE header length N, N bytes of JSON,
-// then the little-endian row-major tensor data. Checked like the reference implementation
+// safetensors files (docs/checkpoint-formats.md section 5): u64 LE header length N, N bytes of
+// JSON, then the little-endian row-major tensor data. Checked like the reference implementation
 // (huggingface/safetensors), plus duplicate keys, which the format forbids but JSON allows.
 #pragma once
 

@@ -1,5 +1,5 @@
 // torch.save (PyTorch >= 1.6) zip checkpoints: data.pkl's state dict plus the data/<key> storage
-// records, turned into dense tensors (checkpoint-formats.md sections 2-4).
+// records, turned into dense tensors (docs/checkpoint-formats.md sections 2-4).
 #pragma once
 
 #include <cstdint>
