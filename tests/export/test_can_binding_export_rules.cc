@@ -3,10 +3,12 @@
 // tests in CMakeLists.txt check the same messages through flipnet-export).
 #include <catch2/catch.hpp>
 
+#include <sstream>
 #include <string>
 
 #include "can_binding_fixture.h"
 #include "tools/common/tool_error.h"
+#include "tools/export/inspect_binding.h"
 
 namespace flipnet::tools {
 namespace {
@@ -71,6 +73,80 @@ TEST_CASE("binding export: refusals name the signal, message, file and line", "[
   CHECK_NOTHROW(testing::export_bound_mlp(o));
   o.can.rx_timeout = {"TorqueRequest:40"};
   check_refused(o, "is sent (--act), not received");
+}
+
+// ExampleMessage (100 ms cycle) and NoCycle (no GenMsgCycleTime) received, nothing protected.
+ExportOptions cycle_and_no_cycle(std::vector<std::string> rx_timeout) {
+  ExportOptions o = testing::binding_options();
+  o.can.obs = {"Temperature", "AverageRadius", "NoCycle.Pressure"};
+  o.can.e2e = {};
+  o.can.rx_timeout = std::move(rx_timeout);
+  return o;
+}
+
+// timeout_ms of ExampleMessage and NoCycle in the exported blob.
+std::pair<uint32_t, uint32_t> exported_timeouts(const ExportOptions& o) {
+  testing::OpenedBinding opened;
+  REQUIRE(opened.open(testing::export_bound_mlp(o)).ok());
+  const uint32_t example = opened.binding.find_message(0x1F0, false);
+  const uint32_t no_cycle = opened.binding.find_message(0x1101, true);
+  REQUIRE(example != can::kNoMessage);
+  REQUIRE(no_cycle != can::kNoMessage);
+  return {opened.binding.messages[example].timeout_ms,
+          opened.binding.messages[no_cycle].timeout_ms};
+}
+
+TEST_CASE(
+    "binding export: a default --rx-timeout-ms MS applies only to messages without a cycle time",
+    "[binding]") {
+  using Timeouts = std::pair<uint32_t, uint32_t>;
+  CHECK(exported_timeouts(cycle_and_no_cycle({"40"})) == Timeouts{300, 40});
+  CHECK(exported_timeouts(cycle_and_no_cycle({"NoCycle:70", "40"})) == Timeouts{300, 70});
+  CHECK(exported_timeouts(cycle_and_no_cycle({"40", "ExampleMessage:5"})) == Timeouts{5, 40});
+  CHECK(exported_timeouts(cycle_and_no_cycle({"ExampleMessage:5", "NoCycle:70", "40"})) ==
+        Timeouts{5, 70});
+  // A default where every received message has a cycle time changes no timeout.
+  ExportOptions o = testing::binding_options();
+  o.can.rx_timeout = {"999"};
+  testing::OpenedBinding with_default, without;
+  REQUIRE(with_default.open(testing::export_bound_mlp(o)).ok());
+  REQUIRE(without.open(testing::export_bound_mlp(testing::binding_options())).ok());
+  REQUIRE(with_default.binding.header->message_count == without.binding.header->message_count);
+  for (uint32_t m = 0; m < without.binding.header->message_count; ++m)
+    CHECK(with_default.binding.messages[m].timeout_ms == without.binding.messages[m].timeout_ms);
+  CHECK(without.binding.messages[0].timeout_ms == 30);  // WheelSpeeds: 3 x 10 ms
+}
+
+TEST_CASE("binding export: --inspect shows the timeouts a default --rx-timeout-ms gave",
+          "[binding]") {
+  testing::OpenedBinding opened;
+  REQUIRE(opened.open(testing::export_bound_mlp(cycle_and_no_cycle({"40"}))).ok());
+  std::ostringstream out;
+  describe_binding(out, opened.binding);
+  CHECK_THAT(out.str(), Contains("ExampleMessage  id 0x1F0 standard CAN  rx  8 bytes  cycle 100 "
+                                 "ms  timeout 300 ms"));
+  CHECK_THAT(out.str(),
+             Contains("NoCycle  id 0x1101 extended CAN  rx  8 bytes  cycle 0 ms  timeout 40 ms"));
+}
+
+TEST_CASE("binding export: --rx-timeout-ms refusals name the item", "[binding]") {
+  check_refused(cycle_and_no_cycle({"40", "50"}),
+                "--rx-timeout-ms 50: a second default timeout (the first is 40); give the "
+                "default form MS once");
+  check_refused(cycle_and_no_cycle({"NoCycle:40", "NoCycle:50"}),
+                "--rx-timeout-ms NoCycle:50: a second timeout for message 'NoCycle'");
+  check_refused(cycle_and_no_cycle({"NoCycle:40", "0x1101:50"}),
+                "a second timeout for message 'NoCycle'");
+  check_refused(cycle_and_no_cycle({"fast"}),
+                "--rx-timeout-ms: 'fast' is neither MS (the default for every received message "
+                "without a cycle time) nor MESSAGE:MS");
+  check_refused(cycle_and_no_cycle({"0"}), "--rx-timeout-ms 0: must be at least 1 ms");
+  check_refused(cycle_and_no_cycle({"NoCycle:0"}),
+                "--rx-timeout-ms NoCycle: must be at least 1 ms");
+  // Neither a cycle time nor any timeout: the message is named, and both forms are offered.
+  check_refused(cycle_and_no_cycle({}),
+                "has no GenMsgCycleTime; give its staleness limit with --rx-timeout-ms "
+                "NoCycle:MS, or one for every such message with --rx-timeout-ms MS");
 }
 
 }  // namespace

@@ -78,25 +78,44 @@ class BoundMessages {
   }
   blob::MessageRecord& record(const DbcMessage& m) { return records_.at(&m); }
 
-  // --rx-timeout-ms where given, else kCyclesPerRxTimeout cycle times, for every receive message.
+  // Each receive message's timeout: its own --rx-timeout-ms MESSAGE:MS, else kCyclesPerRxTimeout
+  // DBC cycle times, else the default --rx-timeout-ms MS; a message with none is refused.
   void set_timeouts(const std::vector<std::string>& items) {
+    std::string default_item;
+    uint32_t default_ms = 0;
+    std::map<const DbcMessage*, std::string> item_of;
     for (const std::string& item : items) {
       const RxTimeoutFlag t = parse_rx_timeout_flag(item);
+      if (t.message.empty()) {
+        if (default_ms != 0)
+          throw ToolError("--rx-timeout-ms " + item + ": a second default timeout (the first is " +
+                          default_item + "); give the default form MS once");
+        default_item = item;
+        default_ms = t.timeout_ms;
+        continue;
+      }
       const DbcMessage& m = named_message(db_, t.message, "--rx-timeout-ms");
       if (!receives(m))
         throw ToolError("--rx-timeout-ms " + item + ": " + message_place(db_, m) +
                         (bound(m) ? " is sent (--act), not received" : " carries no --obs signal"));
+      if (!item_of.emplace(&m, item).second)
+        throw ToolError("--rx-timeout-ms " + item + ": a second timeout for message '" + m.name +
+                        "' (the first is " + item_of.at(&m) + ")");
       record(m).timeout_ms = t.timeout_ms;
     }
     for (const DbcMessage* m : order_) {
       blob::MessageRecord& r = record(*m);
       if (!receives(*m) || r.timeout_ms != 0) continue;
-      if (m->cycle_time_ms == 0)
+      if (m->cycle_time_ms != 0) {
+        r.timeout_ms = kCyclesPerRxTimeout * m->cycle_time_ms;
+      } else if (default_ms != 0) {
+        r.timeout_ms = default_ms;
+      } else {
         throw ToolError(message_place(db_, *m) + " is received (" + first_flag_.at(m) +
                         ") but has no GenMsgCycleTime; give its staleness limit with "
                         "--rx-timeout-ms " +
-                        m->name + ":MS");
-      r.timeout_ms = kCyclesPerRxTimeout * m->cycle_time_ms;
+                        m->name + ":MS, or one for every such message with --rx-timeout-ms MS");
+      }
     }
   }
 

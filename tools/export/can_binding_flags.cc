@@ -74,12 +74,17 @@ E2eFlag parse_e2e_flag(const std::string& value) {
 
 RxTimeoutFlag parse_rx_timeout_flag(const std::string& value) {
   RxTimeoutFlag f;
-  std::string rest;
-  split_item(value, "--rx-timeout-ms", "MESSAGE:MS", &f.message, &rest);
-  f.timeout_ms =
-      static_cast<uint32_t>(parse_unsigned(rest, 0xFFFFFFFFu, "--rx-timeout-ms " + f.message));
-  if (f.timeout_ms == 0)
-    throw ToolError("--rx-timeout-ms " + f.message + ": must be at least 1 ms");
+  std::string ms = value;
+  if (value.find(':') != std::string::npos) {
+    split_item(value, "--rx-timeout-ms", "MESSAGE:MS", &f.message, &ms);
+  } else if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos) {
+    throw ToolError("--rx-timeout-ms: '" + value +
+                    "' is neither MS (the default for every received message without a cycle "
+                    "time) nor MESSAGE:MS");
+  }
+  const std::string what = "--rx-timeout-ms " + (f.message.empty() ? value : f.message);
+  f.timeout_ms = static_cast<uint32_t>(parse_unsigned(ms, 0xFFFFFFFFu, what));
+  if (f.timeout_ms == 0) throw ToolError(what + ": must be at least 1 ms");
   return f;
 }
 

@@ -13,7 +13,7 @@ struct CanBindingFlags {
   std::vector<std::string> obs;         // --obs, one entry per signal, in model input order
   std::vector<std::string> act;         // --act, in model output order
   std::vector<std::string> e2e;         // --e2e MESSAGE:DATA_ID[:MAX_DELTA_COUNTER], repeatable
-  std::vector<std::string> rx_timeout;  // --rx-timeout-ms MESSAGE:MS, repeatable
+  std::vector<std::string> rx_timeout;  // --rx-timeout-ms MESSAGE:MS (repeatable) or MS (once)
 
   bool any() const {
     return !dbc.empty() || !obs.empty() || !act.empty() || !e2e.empty() || !rx_timeout.empty();
@@ -30,6 +30,8 @@ struct E2eFlag {
 };
 E2eFlag parse_e2e_flag(const std::string& value);
 
+// "MESSAGE:MS", or "MS" alone (decimal): the default for received messages without a cycle time,
+// which has an empty `message`.
 struct RxTimeoutFlag {
   std::string message;
   uint32_t timeout_ms = 0;

@@ -206,7 +206,8 @@ int main(int argc, char** argv) {
   app.add_option("--e2e", cli.e2e, "MESSAGE:DATA_ID[:MAX_DELTA]: E2E Profile 05 (repeatable)")
       ->allow_extra_args(false);
   app.add_option("--rx-timeout-ms", cli.rx_timeout,
-                 "MESSAGE:MS: receive staleness limit (repeatable; default 3 cycle times)")
+                 "MESSAGE:MS: receive staleness limit (repeatable; default 3 cycle times); MS "
+                 "alone: for every received message without a cycle time")
       ->allow_extra_args(false);
   app.set_version_flag("--version", std::string(flipnet::tools::kExporterVersion));
   return flipnet::tools::run_tool("flipnet-export", app, argc, argv, [&] {
