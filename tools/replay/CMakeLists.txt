@@ -1,4 +1,4 @@
-add_library(flipnet_observation_csv STATIC observation_csv.cc)
+add_library(flipnet_observation_csv STATIC csv_fields.cc observation_csv.cc observation_number.cc)
 target_include_directories(flipnet_observation_csv PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_observation_csv PRIVATE ${FLIPNET_WARNINGS})
 
