@@ -10,3 +10,10 @@ add_test(NAME replay_cli.bad_input_and_existing_output
   COMMAND ${CMAKE_COMMAND} -DREPLAY=${replay_command}
     -DBLOB=${PROJECT_SOURCE_DIR}/models/double-integrator/flipnet.flip
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_cli.cmake)
+add_test(NAME replay_cli.numpy_and_pandas_files_and_reset_markers
+  COMMAND ${CMAKE_COMMAND} -DREPLAY=${replay_command}
+    -DBLOB=${PROJECT_SOURCE_DIR}/models/double-integrator/flipnet.flip
+    -DOBSERVATIONS=${PROJECT_SOURCE_DIR}/models/double-integrator/flipnet-observations.csv
+    -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay_formats
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_formats.cmake)

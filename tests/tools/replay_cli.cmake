@@ -1,5 +1,6 @@
 # Command-line behaviour of flipnet-replay that a user meets: bad rows stop it with the line
-# number and a non-zero exit and leave no partial output; an existing output is never overwritten
+# number and a non-zero exit and leave no partial output; so does an input without rows; a
+# missing --input is a usage error like the other tools'; an existing output is never overwritten
 # without --force. Variables: REPLAY, BLOB, WORK_DIR.
 # REPLAY may start with an emulator's words, "|"-joined (cmake/target_runner.cmake).
 string(REPLACE "|" ";" REPLAY "${REPLAY}")
@@ -25,6 +26,26 @@ expect_failure(wrong_count "0.1,0.2\n0.1,0.2,0.3\n" "${WORK_DIR}/wrong_count.csv
 expect_failure(not_a_number "0.1,0.2\n0.3,x\n" "not_a_number.csv:2: field 2: not a number")
 expect_failure(nan "nan,0.2\n" "nan.csv:1: field 1: value is NaN")
 expect_failure(infinity "0.1,-inf\n" "infinity.csv:1: field 2: value is NaN or infinite")
+expect_failure(header_count "p,v,a\n0.1,0.2,0.3\n"
+  "header_count.csv:1: the header row names 3 columns \\(p, v, a\\); the model's obs_dim is 2")
+
+# No data rows: an error naming the file, whatever else the file holds.
+foreach(name_and_text "empty|" "comments|# p,v\n\n# recorded\n" "header_only|,p,v\n"
+                      "markers_only|# reset\n# reset\n")
+  string(FIND "${name_and_text}" "|" bar)
+  string(SUBSTRING "${name_and_text}" 0 ${bar} name)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${name_and_text}" ${bar} -1 text)
+  expect_failure(${name} "${text}"
+    "^flipnet-replay: error: ${WORK_DIR}/${name}.csv: no observation rows")
+endforeach()
+
+# No --input: the tool's prefix, a pointer to --help and the usage exit status 1, as every tool
+# (tools/common/tool_main.h).
+execute_process(COMMAND ${REPLAY} "${BLOB}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "^flipnet-replay: error: --input[^\n]* is required \\(see --help\\)\n$")
+  message(FATAL_ERROR "missing --input: rc ${rc}, stderr '${err}', stdout '${out}'")
+endif()
 
 # A blob that is not one: the runtime's own message, non-zero exit.
 file(WRITE "${WORK_DIR}/garbage.flip" "this is not a blob, not even close to one...................")

@@ -1,6 +1,7 @@
 // flipnet-replay: streams a recorded observation CSV through a blob with the same runtime API the
 // ECU firmware uses (BlobView -> Model -> Policy::step), one row per control step, and writes
-// one action row per step. Per-step compute time is summarised on stderr.
+// one action row per step; a "# reset" line resets the policy there and is copied to the output.
+// The layout read and the per-step compute time are summarised on stderr (docs/replay.md).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "ports/linux/loaded_policy.h"
 #include "ports/linux/monotonic_clock.h"
 #include "tools/common/tool_error.h"
+#include "tools/common/tool_main.h"
 #include "tools/replay/observation_csv.h"
 
 namespace {
@@ -26,7 +28,14 @@ struct Options {
   bool force = false;
   bool skip_self_test = false;
   bool quiet = false;
+  bool header = false;
+  bool no_header = false;
+  bool index_column = false;
 };
+
+void write_resets(std::ostream& output, size_t count) {
+  for (size_t i = 0; i < count; ++i) output << "# reset\n";
+}
 
 double percentile(std::vector<double> sorted_values, double p) {
   if (sorted_values.empty()) return 0.0;
@@ -42,6 +51,7 @@ int run(const Options& options) {
     throw ToolError(error);
   const auto& model = loaded.model();
 
+  const std::string input_name = options.input == "-" ? "stdin" : options.input;
   std::ifstream input_file;
   std::istream* input = &std::cin;
   if (options.input != "-") {
@@ -67,20 +77,32 @@ int run(const Options& options) {
   }
   std::ostream& output = options.output == "-" ? std::cout : output_file;
 
-  flipnet::tools::ObservationCsv rows(*input, options.input, model.obs_dim);
+  flipnet::tools::ObservationCsvOptions csv_options;
+  using Header = flipnet::tools::ObservationCsvOptions::Header;
+  csv_options.header = options.header      ? Header::kPresent
+                       : options.no_header ? Header::kAbsent
+                                           : Header::kDetect;
+  csv_options.index_column = options.index_column;
+  flipnet::tools::ObservationCsv rows(*input, input_name, model.obs_dim, csv_options);
   std::vector<float> observation;
   std::vector<float> action(model.action_dim);
   std::vector<double> step_us;
+  size_t resets = 0;
   char number[32];
   try {
     while (rows.next(observation)) {
+      if (rows.resets_before_row() > 0) {
+        loaded.policy().reset();
+        write_resets(output, rows.resets_before_row());
+        resets += rows.resets_before_row();
+      }
       const int64_t start = flipnet::linux_port::monotonic_ns();
       const flipnet::Status status = loaded.policy().step({observation.data(), observation.size()},
                                                           {action.data(), action.size()});
       const int64_t stop = flipnet::linux_port::monotonic_ns();
       if (!status.ok()) {
         char reason[160];
-        throw ToolError(options.input + ":" + std::to_string(rows.line_number()) + ": " +
+        throw ToolError(input_name + ":" + std::to_string(rows.line_number()) + ": " +
                         flipnet::format_status(status, reason, sizeof reason));
       }
       step_us.push_back(static_cast<double>(stop - start) / 1000.0);
@@ -91,6 +113,9 @@ int run(const Options& options) {
       }
       output << '\n';
     }
+    if (step_us.empty()) throw ToolError(input_name + ": no observation rows");
+    write_resets(output, rows.resets_before_row());
+    resets += rows.resets_before_row();
     output.flush();
     if (!output) throw ToolError(options.output + ": write failed");
   } catch (...) {
@@ -105,11 +130,14 @@ int run(const Options& options) {
     std::filesystem::rename(temporary, options.output);
   }
   if (!options.quiet) {
+    const std::string reset_count =
+        resets > 0 ? ", " + std::to_string(resets) + " reset" + (resets == 1 ? "" : "s") : "";
     std::fprintf(stderr,
-                 "flipnet-replay: %zu steps, obs_dim %u, action_dim %u, arena %zu bytes; step time "
-                 "median %.2f us, p99 %.2f us, max %.2f us\n",
-                 step_us.size(), model.obs_dim, model.action_dim, loaded.arena_size(),
-                 percentile(step_us, 0.5), percentile(step_us, 0.99), percentile(step_us, 1.0));
+                 "flipnet-replay: %s: %s; %zu steps%s; obs_dim %u, action_dim %u, arena %zu "
+                 "bytes; step time median %.2f us, p99 %.2f us, max %.2f us\n",
+                 input_name.c_str(), rows.layout().c_str(), step_us.size(), reset_count.c_str(),
+                 model.obs_dim, model.action_dim, loaded.arena_size(), percentile(step_us, 0.5),
+                 percentile(step_us, 0.99), percentile(step_us, 1.0));
   }
   return 0;
 }
@@ -118,21 +146,25 @@ int run(const Options& options) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Replay an observation CSV through a FlipNet blob and write one action row per step"};
+      "Replay an observation CSV through a FlipNet blob and write one action row per step "
+      "(formats: docs/replay.md)"};
   Options options;
   app.add_option("model", options.model, "Model blob (.flip)")->required();
-  app.add_option("--input,-i", options.input, "Observation CSV, one row per step ('-' = stdin)")
+  app.add_option("--input,-i", options.input,
+                 "Observation CSV, one row per step ('-' = stdin); '# reset' lines reset the "
+                 "policy")
       ->required();
   app.add_option("--output,-o", options.output, "Action CSV to write ('-' = stdout)");
   app.add_flag("--force", options.force, "Overwrite an existing output file");
+  auto* header = app.add_flag("--header", options.header,
+                              "The first non-comment line is a header row (default: when it "
+                              "holds names and no numbers)");
+  app.add_flag("--no-header", options.no_header, "The first non-comment line is data")
+      ->excludes(header);
+  app.add_flag("--index-column", options.index_column,
+               "The first field of every line is an index (pandas' to_csv default), not read");
   app.add_flag("--skip-self-test", options.skip_self_test,
                "Do not run the blob's self-test at load");
-  app.add_flag("--quiet,-q", options.quiet, "No timing summary on stderr");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run(options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flipnet-replay: error: %s\n", e.what());
-    return 1;
-  }
+  app.add_flag("--quiet,-q", options.quiet, "No summary on stderr");
+  return flipnet::tools::run_tool("flipnet-replay", app, argc, argv, [&] { return run(options); });
 }
