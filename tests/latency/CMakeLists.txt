@@ -34,10 +34,20 @@ add_test(NAME latency_cli.bad_arguments_are_refused_by_name
 if(FLIPNET_SANITIZE OR CMAKE_CROSSCOMPILING OR NOT TARGET flipnet-ecu)
   return()
 endif()
-add_test(NAME hil.latency_can_probe_measures_flipnet_ecu_triggered
-  COMMAND ${PROJECT_SOURCE_DIR}/scripts/can-bench.sh --timeout 150 -- /usr/bin/python3
-    ${CMAKE_CURRENT_SOURCE_DIR}/latency_hil.py --latency $<TARGET_FILE:flipnet-latency>
-    --ecu $<TARGET_FILE:flipnet-ecu> --model ${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet.flip
-    --work ${CMAKE_CURRENT_BINARY_DIR}/hil)
-set_tests_properties(hil.latency_can_probe_measures_flipnet_ecu_triggered PROPERTIES
-  LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 170 RUN_SERIAL TRUE)
+# Two boots: the ECU started first, and the ECU started only once the probe's first trigger frame
+# is on the bus (its first timeout cycle then falls inside the probe's first exchange).
+set(latency_hil_tests
+  ecu-first:hil.latency_can_probe_measures_flipnet_ecu_triggered
+  probe-first:hil.latency_can_probe_started_before_the_ecu_counts_only_triggered_answers)
+foreach(entry ${latency_hil_tests})
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 order)
+  list(GET parts 1 name)
+  add_test(NAME ${name}
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/can-bench.sh --timeout 150 -- /usr/bin/python3
+      ${CMAKE_CURRENT_SOURCE_DIR}/latency_hil.py --latency $<TARGET_FILE:flipnet-latency>
+      --ecu $<TARGET_FILE:flipnet-ecu> --model ${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet.flip
+      --order ${order} --work ${CMAKE_CURRENT_BINARY_DIR}/hil/${order})
+  set_tests_properties(${name} PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 170
+    RUN_SERIAL TRUE)
+endforeach()

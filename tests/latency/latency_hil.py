@@ -3,25 +3,33 @@
 scripts/can-bench.sh; docs/latency.md).
 
   latency_hil.py --latency FLIPNET_LATENCY --ecu FLIPNET_ECU --model LANE_KEEPING_BLOB --work DIR
-                 [--iface vcan0] [--steps 300]
+                 [--iface vcan0] [--steps 300] [--order ecu-first|probe-first]
 
 The ECU runs the shipped lane-keeping FlipNet, triggered by LK_Sensors; the probe sends those
 frames from the blob's own binding on a 10 ms grid and waits for LK_SteerCmd. Checks: every
 exchange is either answered or counted lost, the statistics are ordered and positive, the
 interval comes from kernel stamps, no page fault or heap call in the measured exchanges, the CSV
 and SVG outputs, and the ECU's own summary agrees (it ran a triggered cycle for every answer,
-in RUN for the measured ones, and its compute time is part of what the probe measured).
+every triggered cycle answered a frame of ours, in RUN for the measured ones, and its compute
+time is part of what the probe measured).
+--order probe-first starts the ECU only once the probe's first trigger frame is on the bus, with
+a peer timeout (5 s) far past the ECU's trigger timeout (300 ms): the ECU never sees that frame,
+and its first timeout cycle's frame falls inside the probe's first exchange, which must not count
+it as an answer.
 Exit 0 when every check holds; each failed check is printed.
 """
 import argparse
 import json
 import os
 import signal
+import socket
+import struct
 import subprocess
 import sys
 import xml.dom.minidom
 
 failures = []
+SENSORS_ID = 0x100  # LK_Sensors, the trigger
 
 
 def check(condition, what):
@@ -38,32 +46,55 @@ def main():
     parser.add_argument("--work", required=True)
     parser.add_argument("--iface", default=os.environ.get("CAN_BENCH_FD_IF", "vcan0"))
     parser.add_argument("--steps", type=int, default=300)
+    parser.add_argument("--order", default="ecu-first", choices=("ecu-first", "probe-first"))
     args = parser.parse_args()
+    probe_first = args.order == "probe-first"
     os.makedirs(args.work, exist_ok=True)
     paths = {kind: os.path.join(args.work, "latency." + kind) for kind in ("json", "csv", "svg")}
     ecu_json = os.path.join(args.work, "ecu.json")
 
-    # The ECU first; the probe's connect phase waits for its first answer (starting a process
-    # stalls the UML guest for tens of ms). The trigger timeout (300 ms) is far beyond the
-    # probe's 10 ms grid, so no timeout cycle sends an actuator frame nobody asked for.
+    # ecu-first: the probe's connect phase waits for the ECU's first frame (starting a process
+    # stalls the UML guest for tens of ms, so either may open its socket first). The trigger
+    # timeout (300 ms) is far beyond the probe's 10 ms grid, so no timeout cycle sends an
+    # actuator frame nobody asked for once the exchanges run.
     ecu_command = [args.ecu, "--model", args.model, "--can", args.iface, "--trigger", "LK_Sensors",
                    "--period-us", "300000", "--rt-priority", "80", "--stats-json", ecu_json,
                    "--force", "--quiet"]
-    print("+ " + " ".join(ecu_command), flush=True)
-    ecu_log = open(os.path.join(args.work, "ecu.log"), "w")
-    ecu = subprocess.Popen(ecu_command, stdout=ecu_log, stderr=subprocess.STDOUT)
-
     probe_command = [args.latency, args.model, "--can", args.iface, "--trigger", "LK_Sensors",
                      "--steps", str(args.steps), "--period-us", "10000", "--peer-timeout-ms",
-                     "1000", "--rt-priority", "70", "--json", paths["json"], "--csv", paths["csv"],
-                     "--svg", paths["svg"], "--force"]
+                     "5000" if probe_first else "1000", "--rt-priority", "70", "--json",
+                     paths["json"], "--csv", paths["csv"], "--svg", paths["svg"], "--force"]
+    ecu_log = open(os.path.join(args.work, "ecu.log"), "w")
+
+    def start_ecu():
+        print("+ " + " ".join(ecu_command), flush=True)
+        return subprocess.Popen(ecu_command, stdout=ecu_log, stderr=subprocess.STDOUT)
+
+    ecu = None if probe_first else start_ecu()
+    if probe_first:
+        watch = socket.socket(socket.PF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
+        watch.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FILTER,
+                         struct.pack("=II", SENSORS_ID, 0x7FF))
+        watch.bind((args.iface,))
+        watch.settimeout(10.0)
     print("+ " + " ".join(probe_command), flush=True)
+    probe = subprocess.Popen(probe_command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             text=True)
+    if probe_first:
+        try:
+            watch.recv(16)
+            print("the probe's first trigger frame is on the bus: the ECU starts now", flush=True)
+        except socket.timeout:
+            check(False, "the probe sent its first trigger frame within 10 s")
+        watch.close()
+        ecu = start_ecu()
     try:
-        probe = subprocess.run(probe_command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                               text=True, timeout=100)
-        probe_status, probe_output = probe.returncode, probe.stdout
-    except subprocess.TimeoutExpired as e:
-        probe_status, probe_output = None, str(e.output)
+        probe_output, _ = probe.communicate(timeout=100)
+        probe_status = probe.returncode
+    except subprocess.TimeoutExpired:
+        probe.kill()
+        probe_output, _ = probe.communicate()
+        probe_status = None
     print(probe_output, end="", flush=True)
 
     ecu.send_signal(signal.SIGTERM)
@@ -123,8 +154,26 @@ def main():
     with open(ecu_json) as f:
         e = json.load(f)
     triggered = e["cycles"] - e["timeout_cycles"]
+    print("ECU: %d cycles, %d of them timeout cycles; probe: %d connect exchanges, %d warm-up "
+          "and %d measured exchanges lost, %d unexpected frames"
+          % (e["cycles"], e["timeout_cycles"], c["connect_attempts"], c["warmup_lost"], c["lost"],
+             c["unexpected_frames"]), flush=True)
+    # Every answer the probe counts is a triggered cycle; every triggered cycle is one of the
+    # probe's trigger frames: a connect exchange (not counted), or a counted one, answered or lost.
     check(triggered >= c["answered_total"], "the ECU ran %d triggered cycles for %d answers"
           % (triggered, c["answered_total"]))
+    sent_exchanges = c["answered_total"] + c["warmup_lost"] + c["lost"]
+    check(triggered <= sent_exchanges + c["connect_attempts"],
+          "the ECU's %d triggered cycles are at most the %d warm-up and measured exchanges + %d "
+          "connect exchanges" % (triggered, sent_exchanges, c["connect_attempts"]))
+    # Each of the probe's frames reached the ECU's socket unless it was sent before the ECU had
+    # opened it, which only a connect exchange can be (one LK_Sensors frame per exchange).
+    received = e["frames"]["received"]
+    check(c["frames_sent"] - c["connect_attempts"] <= received <= c["frames_sent"] and
+          e["frames"]["kernel_rx_drops"] == 0,
+          "the ECU received %d of the %d sensor frames sent (%d in connect exchanges), no kernel "
+          "drop (%d)" % (received, c["frames_sent"], c["connect_attempts"],
+                         e["frames"]["kernel_rx_drops"]))
     check(e["cycles_in_state"]["RUN"] >= c["answered"], "RUN cycles %d >= measured answers %d "
           "(the warm-up of %d exchanges filled the window)" % (e["cycles_in_state"]["RUN"],
                                                                 c["answered"], j["warmup"]))

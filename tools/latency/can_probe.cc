@@ -7,6 +7,7 @@
 
 #include "ports/linux/can_socket.h"
 #include "ports/linux/monotonic_clock.h"
+#include "ports/linux/realtime_to_monotonic.h"
 #include "tools/common/tool_error.h"
 #include "tools/latency/absolute_sleep.h"
 #include "tools/latency/sensor_frames.h"
@@ -68,10 +69,13 @@ class Exchanger {
 
   Outcome exchange(size_t row, int64_t timeout_ns);
   uint64_t missing_stamps() const { return rx_.counters().rx_missing_timestamps; }
+  // Actuator frames read so far, answers or not: one proves the ECU's loop runs, and so that its
+  // socket, opened before the loop, gets every frame we send from then on.
+  uint64_t ecu_frames() const { return ecu_frames_; }
 
  private:
   void drain_unexpected();
-  void send_frames(size_t row, int64_t* sent_ns, bool* sent);
+  void send_frames(size_t row, int64_t* sent_ns, int64_t* sent_realtime_ns, bool* sent);
 
   const can::IoBinding& binding_;
   const CanProbeConfig& config_;
@@ -81,6 +85,7 @@ class Exchanger {
   std::vector<can::CanFrame> table_;
   size_t rows_ = 0;
   uint32_t send_count_ = 0;
+  uint64_t ecu_frames_ = 0;
   lp::ReceivedCanFrame batch_[kBatch] = {};
 };
 
@@ -90,13 +95,19 @@ void Exchanger::drain_unexpected() {
     const lp::CanReceiveResult got = rx_.receive({batch_, kBatch});
     for (size_t i = 0; i < got.frames; ++i) {
       const uint32_t m = binding_.find_message(batch_[i].frame.id, batch_[i].frame.extended != 0);
-      if (m != can::kNoMessage && !binding_.is_receive(m)) ++run_->unexpected_frames;
+      if (m != can::kNoMessage && !binding_.is_receive(m)) {
+        ++run_->unexpected_frames;
+        ++ecu_frames_;
+      }
     }
     if (got.frames == 0 && !got.bound_reached) return;
   }
 }
 
-void Exchanger::send_frames(size_t row, int64_t* sent_ns, bool* sent) {
+// sent_ns (CLOCK_MONOTONIC) times the wait; sent_realtime_ns is on the kernel stamps' clock, so
+// from_send needs no conversion between the two (their offset, read in UML, can be a millisecond
+// off: enough to make the interval negative).
+void Exchanger::send_frames(size_t row, int64_t* sent_ns, int64_t* sent_realtime_ns, bool* sent) {
   can::CanFrame frames[blob::kMaxIoMessages];
   const can::CanFrame* encoded = &table_[(row % rows_) * sensors_.count()];
   const uint32_t last = sensors_.count() - 1;
@@ -104,7 +115,10 @@ void Exchanger::send_frames(size_t row, int64_t* sent_ns, bool* sent) {
   for (uint32_t i = 0; i <= last; ++i) {
     frames[i] = encoded[i];
     sensors_.protect(i, frames[i]);
-    if (i == last) *sent_ns = lp::monotonic_ns();
+    if (i == last) {
+      *sent_ns = lp::monotonic_ns();
+      *sent_realtime_ns = lp::clock_ns(CLOCK_REALTIME);
+    }
     if (tx_.send(frames[i]) != lp::CanIoStatus::kOk) {
       ++run_->send_failures;
       *sent = false;
@@ -117,14 +131,14 @@ void Exchanger::send_frames(size_t row, int64_t* sent_ns, bool* sent) {
 Outcome Exchanger::exchange(size_t row, int64_t timeout_ns) {
   Outcome out;
   drain_unexpected();
-  int64_t sent_ns = 0;
+  int64_t sent_ns = 0, sent_realtime_ns = 0;
   bool sent = false;
-  send_frames(row, &sent_ns, &sent);
+  send_frames(row, &sent_ns, &sent_realtime_ns, &sent);
   if (!sent) return out;
   const blob::MessageRecord& trigger = binding_.messages[config_.trigger];
   bool seen[blob::kMaxIoMessages] = {};
   uint32_t pending = send_count_;
-  int64_t own_stamp = 0, last_stamp = 0, last_monotonic = 0;
+  int64_t own_stamp = 0, last_stamp = 0;
   pollfd wait{};
   wait.fd = rx_.native_handle();
   wait.events = POLLIN;
@@ -146,8 +160,10 @@ Outcome Exchanger::exchange(size_t row, int64_t timeout_ns) {
       }
       const uint32_t m = binding_.find_message(f.frame.id, f.frame.extended != 0);
       if (m == can::kNoMessage || binding_.is_receive(m)) continue;
+      ++ecu_frames_;
       // Stamped before our trigger left: the ECU sent it for an earlier cycle.
-      const bool early = out.own_seen ? f.realtime_ns < own_stamp : f.monotonic_ns < sent_ns;
+      const bool early =
+          out.own_seen ? f.realtime_ns < own_stamp : f.realtime_ns < sent_realtime_ns;
       if (early || seen[m]) {
         ++run_->unexpected_frames;
         continue;
@@ -155,12 +171,11 @@ Outcome Exchanger::exchange(size_t row, int64_t timeout_ns) {
       seen[m] = true;
       --pending;
       last_stamp = std::max(last_stamp, f.realtime_ns);
-      last_monotonic = std::max(last_monotonic, f.monotonic_ns);
     }
   }
   if (pending > 0) return out;
   out.answered = true;
-  out.from_send_ns = last_monotonic - sent_ns;
+  out.from_send_ns = last_stamp - sent_realtime_ns;
   if (out.own_seen) out.latency_ns = last_stamp - own_stamp;
   return out;
 }
@@ -189,16 +204,17 @@ void run_can_probe(const can::IoBinding& binding, const InputRows& rows,
   // On the heap: the two sockets hold their receive buffers (about 20 KB).
   auto exchanger = std::make_unique<Exchanger>(binding, rows, config, run);
   size_t row = 0;
-  // Connect: until the ECU answers once; its socket may open after our first frames.
+  // Connect: exchanges until the ECU's first actuator frame, whatever cycle sent it, then one
+  // more. An ECU that opened its socket after our trigger answers it with a timeout cycle, and
+  // one that joined our stream mid-way rejects the first frame it sees by E2E; after the extra
+  // exchange its check is in step with our counters. No connect exchange counts as an answer:
+  // none can be told from a timeout cycle's frame.
   const int64_t connect_start = lp::monotonic_ns();
-  while (true) {
+  while (exchanger->ecu_frames() == 0) {
     ++run->connect_attempts;
-    const Outcome o = exchanger->exchange(row++, config.peer_timeout_ns);
-    if (o.answered) {
-      ++run->answered_total;
-      break;
-    }
-    if (lp::monotonic_ns() - connect_start >= config.connect_timeout_ns)
+    exchanger->exchange(row++, config.peer_timeout_ns);
+    if (exchanger->ecu_frames() == 0 &&
+        lp::monotonic_ns() - connect_start >= config.connect_timeout_ns)
       throw ToolError("--can " + config.interface + ": no answer from the ECU within " +
                       std::to_string(config.connect_timeout_ns / 1000000) + " ms (" +
                       std::to_string(run->frames_sent) + " sensor frames sent, " +
@@ -206,6 +222,8 @@ void run_can_probe(const can::IoBinding& binding, const InputRows& rows,
                       binding.message_name(config.trigger) + " running on " + config.interface +
                       "?");
   }
+  ++run->connect_attempts;
+  exchanger->exchange(row++, config.peer_timeout_ns);
   const size_t total = config.warmup + config.steps;
   const size_t stride = static_cast<size_t>(std::max<int64_t>(1, 250000000 / config.period_ns));
   const bool show = config.progress != nullptr && config.progress->enabled();

@@ -37,7 +37,7 @@ struct CanProbeRun {
   // One entry per measured exchange, -1 for one without an answer within the peer timeout.
   std::vector<int64_t> latency_ns;    // kernel stamp of our trigger -> of the last actuator frame
   std::vector<int64_t> from_send_ns;  // clock read before send() -> last actuator frame's stamp
-  size_t connect_attempts = 0;        // exchanges until the ECU first answered
+  size_t connect_attempts = 0;        // exchanges until the ECU's first frame, and the one after it
   uint64_t warmup_lost = 0;
   uint64_t lost = 0;  // measured exchanges without an answer
   uint64_t unexpected_frames =
@@ -46,7 +46,7 @@ struct CanProbeRun {
   uint64_t missing_kernel_stamps = 0;  // frames the kernel gave no stamp (stamped at the drain)
   uint64_t send_failures = 0;
   uint64_t frames_sent = 0;     // every sensor frame, connect and warm-up included
-  uint64_t answered_total = 0;  // exchanges answered, connect and warm-up included
+  uint64_t answered_total = 0;  // exchanges answered, warm-up included (connect is not)
   uint64_t values_moved_into_range = 0;
   uint64_t skipped_periods = 0;
   FaultCount faults;
@@ -54,7 +54,7 @@ struct CanProbeRun {
   ResourceSample after;
 };
 
-// Opens the sockets, waits for the ECU's first answer (connect), runs config.warmup then
+// Opens the sockets, waits for the ECU's first frame (connect), runs config.warmup then
 // config.steps exchanges on `rows` (cycled). Throws ToolError naming the interface when a socket
 // cannot be opened or the ECU never answers.
 void run_can_probe(const can::IoBinding& binding, const InputRows& rows,
