@@ -505,9 +505,17 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
     check(cycles - s["timeout_cycles"] == fr["accepted"],
           "triggered cycles (cycles - timeout_cycles %d) = accepted sensor frames %d"
           % (s["timeout_cycles"], fr["accepted"]))
-    check(fr["not_bound"] == 0 and fr["kernel_rx_drops"] == 0 and s["events_dropped"] == 0,
-          "no foreign frame in the ECU's socket (the flood on 0x555 included), no kernel drop, "
-          "no event lost")
+    check(fr["not_bound"] == 0 and s["events_dropped"] == 0,
+          "no foreign frame in the ECU's socket (the flood on 0x555 included), no event lost")
+    # The kernel drops a frame when the ECU's socket queue is full, and counts it (SO_RXQ_OVFL).
+    # The ECU drains as fast as the own-id flood comes, but not under valgrind: there drops are
+    # allowed, and every count below holds with them accounted.
+    drops = fr["kernel_rx_drops"]
+    if args.ecu_wrapper:
+        print("soak: kernel drops on the ECU's socket under the wrapper: %d (counted, allowed)"
+              % drops, flush=True)
+    else:
+        check(drops == 0, "no kernel drop on the ECU's socket (%d)" % drops)
     check(s["invalid_input_cycles"] == 0 and s["non_finite_outputs"] == 0 and
           s["bus_off_cycles"] == 0, "no invalid input, non-finite output or bus-off")
     check(s["final_state"] == "STOPPED" and s["stopped_by"] == "signal",
@@ -573,10 +581,17 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
     for _, d in sensors:
         log.append((d[2], e2e_p05_crc_ok(d, E2E_DATA_ID[args.task])))
     expected_rejections = p05_rejections(log, MAX_DELTA)
-    check(fr["received"] == len(sensors) and fr["e2e_rejected"] == expected_rejections and
-          fr["accepted"] == len(sensors) - expected_rejections,
-          "sensor-id frames on the bus %d = received; E2E rejections %d, the peer's own check "
-          "of the same frames %d" % (len(sensors), fr["e2e_rejected"], expected_rejections))
+    check(fr["received"] + drops == len(sensors) and
+          fr["accepted"] == fr["received"] - fr["e2e_rejected"],
+          "sensor-id frames on the bus %d = received %d + kernel drops %d; accepted = received - "
+          "E2E rejected" % (len(sensors), fr["received"], drops))
+    # A dropped frame the peer's check saw and the ECU's did not moves the ECU's count by -2 to
+    # +1: its own verdict goes, and so may the next good frame's (its counter step changes).
+    low, high = expected_rejections - 2 * drops, expected_rejections + drops
+    check(low <= fr["e2e_rejected"] <= high,
+          "E2E rejections %d, the peer's own check of the same frames %d%s"
+          % (fr["e2e_rejected"], expected_rejections,
+             " (%d to %d with the %d drops)" % (low, high, drops) if drops else ""))
     # Timeout cycles: no sensor frame accepted in the period; all of them stale (see above).
     check(s["timeout_cycles"] <= s["stale_cycles"] + state_cycles["INIT"],
           "timeout cycles %d are stale cycles %d (or INIT)" % (s["timeout_cycles"],
