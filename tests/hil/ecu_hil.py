@@ -224,11 +224,17 @@ def transitions(summary):
     return [(t["from"], t["to"]) for t in summary["transitions"]] if summary else []
 
 
-def periodic(extra=()):
+def periodic(extra=(), stale_ms=STALE_MS):
     """A 10 ms loop whose deadline is the whole period and whose miss limit is out of reach: the
     functional scenarios must not turn on how a loaded host schedules UML (flood checks timing)."""
     return ["--period-us", "10000", "--deadline-us", "10000", "--miss-limit", "100000",
-            "--stale-ms", str(STALE_MS), "--rt-priority", "80"] + list(extra)
+            "--stale-ms", str(stale_ms), "--rt-priority", "80"] + list(extra)
+
+
+# Where staleness is not the subject, the stale limit lies far above the guest's stalls: under a
+# load average of 7.8, a stall aged the inputs past 50 ms during the E2E streak, which then
+# showed as stale input instead of E2E failure.
+FUNCTIONAL_STALE_MS = 200
 
 
 def stop_while_driving(ecu, peer, sig=signal.SIGTERM):
@@ -370,10 +376,12 @@ def scenario_silence(args):
 
 def scenario_e2e(args, triggered=False):
     name = "e2e_triggered" if triggered else "e2e"
-    # Triggered: a rejected trigger frame starts no cycle; the timeout (3 sensor periods) is
-    # what a lost trigger costs, one safe action, never the state.
-    timing = ["--trigger", "LK_Sensors", "--period-us", "30000", "--deadline-us", "10000",
-              "--miss-limit", "100000", "--rt-priority", "80"] if triggered else periodic()
+    # Triggered: a rejected trigger frame starts no cycle; the timeout (10 sensor periods) is
+    # what a lost trigger costs, one safe action, never the state. A timeout cycle is not
+    # fault-free: at 30 ms, the peer's own gaps under load kept the ECU from recovering for 3 s.
+    timing = ["--trigger", "LK_Sensors", "--period-us", "100000", "--deadline-us", "10000",
+              "--miss-limit", "100000", "--stale-ms", str(FUNCTIONAL_STALE_MS),
+              "--rt-priority", "80"] if triggered else periodic(stale_ms=FUNCTIONAL_STALE_MS)
     ecu = Ecu(args, name, timing)
     peer = Peer(args.iface)
     peer.wait_for_ecu()
@@ -392,7 +400,7 @@ def scenario_e2e(args, triggered=False):
         peer.poll(0.05)
     streak_degraded = any(state == "DEGRADED" for _, state, _ in peer.status_frames[moves_before_streak:])
     check(streak_degraded, "4 corrupted frames in a row: DEGRADED")
-    back, *_ = peer.drive(3.0, until="RUN")
+    back, *_ = peer.drive(10.0, until="RUN")
     check(back, "RUN again after good frames")
     peer.drive(0.1)
     code, summary = stop_while_driving(ecu, peer)
