@@ -9,6 +9,10 @@ set(FLIPNET_TEST_DEFINITIONS
   FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLIPNET_THIRD_PARTY_FIXTURES="${FLIPNET_THIRD_PARTY_FIXTURES}")
 
+# Catch2's main, compiled once for every test program (support/catch_main.cc says why).
+add_library(flipnet_catch_main OBJECT support/catch_main.cc)
+target_link_libraries(flipnet_catch_main PUBLIC Catch2::Catch2)
+
 # A cross build (docs/targets.md) runs what runs on the target, under the emulator: the runtime,
 # the CAN codec, the control loop, the port's host tests, the target's programs and the golden
 # and model cases (blobs from the host's flipnet-export, actions from the target's

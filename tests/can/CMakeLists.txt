@@ -1,5 +1,4 @@
 add_executable(test_can
-  test_main.cc
   test_can_frame_lengths_and_ids.cc
   test_signal_layout_validation.cc
   test_signal_golden_vectors.cc
@@ -12,6 +11,6 @@ add_executable(test_can
 )
 target_compile_options(test_can PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_can PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_can PRIVATE flipnet_runtime flipnet_allocation_counter Catch2::Catch2)
+target_link_libraries(test_can PRIVATE flipnet_runtime flipnet_allocation_counter flipnet_catch_main)
 # "can." prefixes every test so `ctest -R can` selects exactly these.
 catch_discover_tests(test_can TEST_PREFIX "can.")

@@ -1,7 +1,6 @@
 # Tests of the exporter's checkpoint readers. Fixtures: fixtures/ (made by make_fixtures.py,
 # committed) and the real GOPS runs in tests/fixtures/third_party/gops.
 add_executable(test_checkpoint
-  test_main.cc
   test_checkpoint_reader.cc
   test_gops_run.cc
   test_hostile_inputs_never_crash.cc
@@ -18,5 +17,5 @@ target_compile_options(test_checkpoint PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_checkpoint PRIVATE
   FLIPNET_CHECKPOINT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   FLIPNET_THIRD_PARTY_FIXTURES="${FLIPNET_THIRD_PARTY_FIXTURES}")
-target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint libzip::zip Catch2::Catch2)
+target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint libzip::zip flipnet_catch_main)
 catch_discover_tests(test_checkpoint WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -28,7 +28,6 @@ add_custom_target(control_test_blobs ALL
 set(FLIPNET_CONTROL_TEST_BLOBS ${control_dir} PARENT_SCOPE)
 
 add_executable(test_control
-  test_main.cc
   loop_bench.cc
   test_supervisor_transitions.cc
   test_loop_warms_up_then_runs_the_policy.cc
@@ -47,5 +46,5 @@ target_compile_definitions(test_control PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(test_control PRIVATE flipnet_control flipnet_dbc flipnet_allocation_counter
-  Catch2::Catch2 Threads::Threads)
+  flipnet_catch_main Threads::Threads)
 catch_discover_tests(test_control TEST_PREFIX "control.")

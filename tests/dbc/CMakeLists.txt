@@ -6,7 +6,6 @@ if(NOT TARGET flipnet_dbc)
 endif()
 
 add_executable(test_dbc
-  test_main.cc
   dbc_test_support.cc
   test_attributes_and_defaults.cc
   test_damaged_files_never_crash.cc
@@ -22,7 +21,7 @@ add_executable(test_dbc
 target_include_directories(test_dbc PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(test_dbc PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_dbc PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_dbc PRIVATE flipnet_dbc nlohmann_json::nlohmann_json Catch2::Catch2)
+target_link_libraries(test_dbc PRIVATE flipnet_dbc nlohmann_json::nlohmann_json flipnet_catch_main)
 catch_discover_tests(test_dbc TEST_PREFIX "dbc.")
 
 add_test(NAME dbc_cli.listing_errors_and_strict

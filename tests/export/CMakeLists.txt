@@ -8,7 +8,6 @@ target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
 add_executable(test_export
-  test_main.cc
   test_blob_writer_layout_crc_and_reproducibility.cc
   test_c_array_header.cc
   test_detection_finds_each_arch_prefix_and_norm.cc
@@ -21,14 +20,13 @@ add_executable(test_export
   test_spectral_kernel_matches_full_transforms.cc
   test_spectral_norm_fold_matches_hand_computation.cc
 )
-target_link_libraries(test_export PRIVATE flipnet_export_test_models Catch2::Catch2)
+target_link_libraries(test_export PRIVATE flipnet_export_test_models flipnet_catch_main)
 target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_export PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 catch_discover_tests(test_export TEST_PREFIX "export.")
 
 # The CAN binding through the exporter and the runtime (tests/export/fixtures/binding.dbc).
 add_executable(test_can_binding
-  test_main.cc
   can_binding_fixture.cc
   test_can_binding_allocates_nothing.cc
   test_can_binding_carries_dbc_names.cc
@@ -39,7 +37,7 @@ add_executable(test_can_binding
   test_can_binding_records_are_validated.cc
 )
 target_link_libraries(test_can_binding PRIVATE flipnet_export_test_models flipnet_allocation_counter
-                      Catch2::Catch2)
+                      flipnet_catch_main)
 target_compile_options(test_can_binding PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_can_binding PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 catch_discover_tests(test_can_binding TEST_PREFIX "export.can_binding.")

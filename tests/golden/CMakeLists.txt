@@ -32,12 +32,11 @@ endforeach()
 
 # Streaming properties on the golden checkpoints, exported in-process.
 add_executable(test_golden_streaming
-  test_main.cc
   test_incremental_filter_matches_full_recompute.cc
   test_million_steps_allocate_nothing.cc
 )
 target_compile_options(test_golden_streaming PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_golden_streaming PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 target_link_libraries(test_golden_streaming PRIVATE flipnet_export flipnet_allocation_counter
-  Catch2::Catch2)
+  flipnet_catch_main)
 catch_discover_tests(test_golden_streaming TEST_PREFIX "golden." PROPERTIES LABELS golden)

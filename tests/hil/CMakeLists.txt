@@ -2,7 +2,6 @@
 # can_port.*), and HIL tests on a real kernel CAN stack, each CTest entry one run of
 # scripts/can-bench.sh (User-Mode Linux, or native vcan) with a batch of cases (label hil).
 add_executable(test_can_port
-  host/test_main.cc
   host/test_bus_state_decoder.cc
   host/test_can_id_filters.cc
   host/test_kernel_frame_conversion.cc
@@ -12,7 +11,7 @@ add_executable(test_can_port
   candump_line.cc
 )
 target_compile_options(test_can_port PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(test_can_port PRIVATE flipnet_port_linux Catch2::Catch2)
+target_link_libraries(test_can_port PRIVATE flipnet_port_linux flipnet_catch_main)
 catch_discover_tests(test_can_port TEST_PREFIX "can_port.")
 
 # ASan reserves its shadow memory at fixed addresses up to 0x10007fff8000; a UML guest's address
@@ -28,11 +27,12 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 
+# The HIL programs' runner and the helpers both use, compiled once.
+add_library(flipnet_hil_support OBJECT hil_main.cc peer_process.cc candump_line.cc port_helpers.cc)
+target_compile_options(flipnet_hil_support PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(flipnet_hil_support PUBLIC flipnet_port_linux Catch2::Catch2)
+
 add_executable(test_can_port_hil
-  hil_main.cc
-  peer_process.cc
-  candump_line.cc
-  port_helpers.cc
   test_port_frames_reach_candump_and_python_can.cc
   test_peer_frames_arrive_through_the_filter.cc
   test_fd_binding_on_classic_interface_is_refused.cc
@@ -44,8 +44,7 @@ add_executable(test_can_port_hil
 )
 target_compile_options(test_can_port_hil PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_can_port_hil PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_can_port_hil PRIVATE flipnet_port_linux flipnet_allocation_counter
-  Catch2::Catch2)
+target_link_libraries(test_can_port_hil PRIVATE flipnet_hil_support flipnet_allocation_counter)
 
 set(can_bench ${PROJECT_SOURCE_DIR}/scripts/can-bench.sh)
 set(hil_binary $<TARGET_FILE:test_can_port_hil>)
@@ -81,17 +80,13 @@ if(TARGET flipnet-export AND TARGET make_test_checkpoint)
   add_custom_target(hil_binding_blob DEPENDS ${hil_binding_blob})
 
   add_executable(test_can_binding_hil
-    hil_main.cc
-    peer_process.cc
-    candump_line.cc
-    port_helpers.cc
     test_exported_binding_against_can_utils_and_python_can.cc
   )
   add_dependencies(test_can_binding_hil hil_binding_blob)
   target_compile_options(test_can_binding_hil PRIVATE ${FLIPNET_WARNINGS})
   target_compile_definitions(test_can_binding_hil PRIVATE ${FLIPNET_TEST_DEFINITIONS}
     FLIPNET_HIL_BINDING_BLOB="${hil_binding_blob}")
-  target_link_libraries(test_can_binding_hil PRIVATE flipnet_port_linux Catch2::Catch2)
+  target_link_libraries(test_can_binding_hil PRIVATE flipnet_hil_support)
 
   add_test(NAME hil.exported_can_binding_against_can_utils_and_python_can
     COMMAND ${can_bench} --timeout 100 -- $<TARGET_FILE:test_can_binding_hil> [binding])

@@ -44,7 +44,6 @@ if(NOT TARGET flipnet_ecu OR CMAKE_CROSSCOMPILING)
   return()
 endif()
 add_executable(test_realtime
-  test_main.cc
   sensor_feed.cc
   ecu_loop_run.cc
   test_ecu_loop_long_run_is_clean.cc
@@ -52,5 +51,5 @@ add_executable(test_realtime
 )
 target_compile_options(test_realtime PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_realtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_realtime PRIVATE flipnet_ecu flipnet_heap_call_counter Catch2::Catch2)
+target_link_libraries(test_realtime PRIVATE flipnet_ecu flipnet_heap_call_counter flipnet_catch_main)
 catch_discover_tests(test_realtime TEST_PREFIX "realtime." PROPERTIES LABELS realtime TIMEOUT 120)

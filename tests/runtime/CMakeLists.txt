@@ -1,5 +1,4 @@
 add_executable(test_runtime
-  test_main.cc
   test_crc32_check_value.cc
   test_activation_matches_pytorch_definitions.cc
   test_window_ring_order_and_padding.cc
@@ -10,5 +9,5 @@ add_executable(test_runtime
 )
 target_compile_options(test_runtime PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_allocation_counter Catch2::Catch2)
+target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_allocation_counter flipnet_catch_main)
 catch_discover_tests(test_runtime)

@@ -4,7 +4,6 @@ if(NOT TARGET flipnet_sim)
 endif()
 
 add_executable(test_sim
-  test_main.cc
   minimal_xml.cc
   test_closed_loop_is_deterministic_per_seed.cc
   test_lqr_matches_numpy_reference.cc
@@ -17,7 +16,7 @@ add_executable(test_sim
 )
 target_compile_options(test_sim PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_sim PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_sim PRIVATE flipnet_sim nlohmann_json::nlohmann_json Catch2::Catch2)
+target_link_libraries(test_sim PRIVATE flipnet_sim nlohmann_json::nlohmann_json flipnet_catch_main)
 catch_discover_tests(test_sim TEST_PREFIX "sim.")
 
 set(sim_tool $<TARGET_FILE:flipnet-sim>)

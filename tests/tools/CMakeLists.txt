@@ -1,8 +1,8 @@
-add_executable(test_tools test_main.cc test_observation_csv_rejects_bad_rows.cc
+add_executable(test_tools test_observation_csv_rejects_bad_rows.cc
   test_observation_csv_reads_numpy_and_pandas.cc test_observation_csv_marks_episode_resets.cc)
 target_compile_options(test_tools PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_tools PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_tools PRIVATE flipnet_observation_csv Catch2::Catch2)
+target_link_libraries(test_tools PRIVATE flipnet_observation_csv flipnet_catch_main)
 catch_discover_tests(test_tools)
 
 flipnet_target_command(replay_command flipnet-replay)

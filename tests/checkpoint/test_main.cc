@@ -1,3 +1,0 @@
-// The one Catch2 main of test_checkpoint.
-#define CATCH_CONFIG_MAIN
-#include <catch2/catch.hpp>
