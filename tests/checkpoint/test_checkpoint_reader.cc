@@ -41,6 +41,8 @@ TEST_CASE("reader: GOPS run folder; the hash is the .pkl's") {
   REQUIRE(source.gops.has_value());
   CHECK(source.gops->iteration_file == "apprfunc_10000.pkl");
   CHECK(source.sha256 == expected_sha("gops_run_multi/apprfunc/apprfunc_10000.pkl"));
+  REQUIRE(source.notes.size() == 1);
+  CHECK_THAT(source.notes[0], Contains("GOPS run: read apprfunc_10000.pkl"));
   const CheckpointSource named =
       read_checkpoint(test::fixture("gops_run_multi"), "apprfunc_2000.pkl");
   CHECK(named.sha256 == expected_sha("gops_run_multi/apprfunc/apprfunc_2000.pkl"));

@@ -130,12 +130,42 @@ TEST_CASE("GOPS: missing files are reported clearly") {
   CHECK_THROWS_WITH(read_gops_run(empty.path()), Contains("config.json: missing"));
   ScratchRun no_folder(config_with(""), false);
   CHECK_THROWS_WITH(read_gops_run(no_folder.dir.path()), Contains("apprfunc: missing"));
-  ScratchRun only_opt(config_with(""), false);
-  fs::create_directory(only_opt.dir.path("apprfunc"));
-  test::write_text(only_opt.dir.path("apprfunc/apprfunc_10_opt.pkl"), "x");
-  test::write_text(only_opt.dir.path("apprfunc/notes.txt"), "x");
-  CHECK_THROWS_WITH(read_gops_run(only_opt.dir.path()),
-                    Contains("no apprfunc_<iteration>.pkl files") && Contains("_opt.pkl"));
+  ScratchRun no_files(config_with(""), false);
+  fs::create_directory(no_files.dir.path("apprfunc"));
+  test::write_text(no_files.dir.path("apprfunc/notes.txt"), "x");
+  test::write_text(no_files.dir.path("apprfunc/apprfunc_7_best.pkl"), "x");
+  CHECK_THROWS_WITH(read_gops_run(no_files.dir.path()),
+                    Contains("no apprfunc_<iteration>.pkl or apprfunc_<iteration>_opt.pkl files"));
+}
+
+TEST_CASE("GOPS: a run with only _opt snapshots reads the highest, numerically, and says so") {
+  ScratchRun run(config_with(""), false);
+  fs::create_directory(run.dir.path("apprfunc"));
+  fs::copy_file(test::fixture("gops_run_multi/apprfunc/apprfunc_20000_opt.pkl"),
+                run.dir.path("apprfunc/apprfunc_20000_opt.pkl"));
+  fs::copy_file(test::fixture("gops_run_multi/apprfunc/apprfunc_10000.pkl"),
+                run.dir.path("apprfunc/apprfunc_9000_opt.pkl"));  // "9000" > "20000" as text
+  const GopsRun read = read_gops_run(run.dir.path());
+  CHECK(read.config.iteration_file == "apprfunc_20000_opt.pkl");
+  CHECK(read.tensors.at("policy.pi.K.K").values == std::vector<double>{20000.0});
+  CHECK_THAT(read.choice_note, Contains("read apprfunc_20000_opt.pkl, the highest N of 2 "
+                                        "best-return snapshot file(s)") &&
+                                   Contains("no apprfunc_<N>.pkl"));
+  // A broken _opt file is reported by name: it was the one chosen.
+  test::write_text(run.dir.path("apprfunc/apprfunc_30000_opt.pkl"), "not a zip");
+  CHECK_THROWS_WITH(read_gops_run(run.dir.path()),
+                    Contains("apprfunc_30000_opt.pkl: not a recognised checkpoint"));
+}
+
+TEST_CASE("GOPS: with both kinds the plain highest is read and the _opt file is named") {
+  const GopsRun run = read_gops_run(test::fixture("gops_run_multi"));
+  CHECK(run.config.iteration_file == "apprfunc_10000.pkl");
+  CHECK_THAT(run.choice_note,
+             Contains("read apprfunc_10000.pkl, the highest N of 3 apprfunc_<N>.pkl file(s)") &&
+                 Contains("apprfunc_20000_opt.pkl is there too: --iteration-file "
+                          "apprfunc_20000_opt.pkl exports it"));
+  CHECK_THAT(read_gops_run(test::fixture("gops_run_multi"), "apprfunc_2000.pkl").choice_note,
+             Contains("read apprfunc_2000.pkl (named by --iteration-file)"));
 }
 
 TEST_CASE("GOPS: wrong JSON types name the key and the expected type") {

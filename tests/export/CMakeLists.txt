@@ -101,6 +101,17 @@ export_cli("export_1_d_flipnet_with_obs_len" EXPECT "wrote flipnet1d.flip: flipn
   ARGS flipnet1d.safetensors -o flipnet1d.flip --activation relu --obs-len 6 --force NEEDS cli_checkpoints)
 export_cli("export_a_gops_run" EXPECT "wrote pendulum.flip: mlp .*prefix 'policy.'.*action_dim 1"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o pendulum.flip --force)
+# A run as GOPS publishes it: only the best-return snapshot apprfunc_<N>_opt.pkl.
+add_test(NAME export_cli.make_opt_only_run COMMAND ${CMAKE_COMMAND} -E copy
+         ${gops_runs}/ddpg_gym_pendulum/config.json ${cli}/opt_only_run/config.json)
+add_test(NAME export_cli.make_opt_only_run_apprfunc COMMAND ${CMAKE_COMMAND} -E copy
+         ${gops_runs}/ddpg_gym_pendulum/apprfunc/apprfunc_8000.pkl
+         ${cli}/opt_only_run/apprfunc/apprfunc_8000_opt.pkl)
+set_tests_properties(export_cli.make_opt_only_run export_cli.make_opt_only_run_apprfunc
+                     PROPERTIES FIXTURES_SETUP cli_opt_only_run)
+export_cli("export_a_gops_run_with_only_opt_files"
+  EXPECT "note: GOPS run: read apprfunc_8000_opt.pkl, the highest N of 1 best-return snapshot.*\nflipnet-export: wrote opt.flip: mlp .*prefix 'policy.'"
+  ARGS opt_only_run -o opt.flip --force NEEDS cli_opt_only_run)
 export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
 

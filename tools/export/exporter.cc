@@ -20,6 +20,7 @@ ExportResult export_from_source(const CheckpointSource& source, const ExportOpti
     throw ToolError("--iteration-file applies only to a GOPS run directory, but " + source.path +
                     " was read as " + source.format);
   ExportResult result;
+  result.notes = source.notes;
   result.spec = build_model_spec(source, options, &result.warnings);
   const SelfTestVector self_test = make_self_test(result.spec);
   BlobPlan plan = plan_blob(result.spec, self_test);

@@ -18,6 +18,7 @@ struct ExportResult {
   std::vector<uint8_t> blob;
   ModelSpec spec;
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;    // choices made for the user (file, state dict, head), printed
   float runtime_worst_error = 0.0f;  // the runtime's self-test error on the blob
 };
 

@@ -155,6 +155,7 @@ int run_export(const Cli& cli) {
     ft::write_file_atomically(
         cli.output, ft::make_c_array_header(result.blob, cli.c_array, cli.input), cli.force);
   }
+  for (const std::string& n : result.notes) std::cout << "flipnet-export: note: " << n << "\n";
   std::cout << "flipnet-export: wrote " << cli.output << ": " << ft::describe_export(result)
             << "\n";
   return 0;
@@ -173,8 +174,9 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", cli.output, "output blob (.flip), or header (.h) with --c-array");
   app.add_option("--inspect", cli.inspect, "describe a blob (validated by the runtime) and exit");
   app.add_option("--c-array", cli.c_array, "write a C/C++ header with this array NAME to -o (.h)");
-  app.add_option("--iteration-file", cli.iteration_file,
-                 "GOPS run: apprfunc file to use (default: the reader's choice, the newest)");
+  app.add_option(
+      "--iteration-file", cli.iteration_file,
+      "GOPS run: apprfunc file to use (default: highest apprfunc_<N>.pkl, else highest _opt.pkl)");
   app.add_flag("--force", cli.force, "replace an existing output");
   const char* help[] = {
       "flipnet|mlp|mlp-sn|lipsnet (default: detected)",

@@ -22,6 +22,7 @@ CheckpointSource read_checkpoint(const std::string& path_or_run_dir,
     source.sha256 = sha256_hex(run.checkpoint_bytes);
     source.tensors = std::move(run.tensors);
     source.gops = std::move(run.config);
+    source.notes.push_back("GOPS run: " + run.choice_note);
     return source;
   }
   if (!gops_iteration_file.empty()) {

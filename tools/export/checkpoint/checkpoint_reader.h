@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tools/export/checkpoint/gops_run.h"
 #include "tools/export/checkpoint/tensor.h"
@@ -16,6 +17,7 @@ struct CheckpointSource {
   std::string sha256;  // hex SHA-256 of the checkpoint file read (for a GOPS run: the .pkl)
   TensorMap tensors;
   std::optional<GopsConfig> gops;
+  std::vector<std::string> notes;  // what was chosen where the file left a choice, for the user
 };
 
 // A directory is read as a GOPS run (gops_iteration_file picks its apprfunc file, see

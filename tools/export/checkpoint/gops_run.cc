@@ -136,9 +136,10 @@ class ConfigReader {
   std::string path_;
 };
 
-// "apprfunc_1200.pkl" -> "1200"; empty unless the name is exactly that pattern.
-std::string iteration_digits(const std::string& name) {
-  const std::string head = "apprfunc_", tail = ".pkl";
+// "apprfunc_1200.pkl" -> "1200" (with `tail` "_opt.pkl": "apprfunc_1200_opt.pkl" -> "1200");
+// empty unless the name is exactly that pattern.
+std::string iteration_digits(const std::string& name, const std::string& tail) {
+  const std::string head = "apprfunc_";
   if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
       name.compare(name.size() - tail.size(), tail.size(), tail) != 0) {
     return "";
@@ -156,6 +157,13 @@ bool less_iteration(std::string a, std::string b) {
   b.erase(0, std::min(b.find_first_not_of('0'), b.size()));
   return a.size() != b.size() ? a.size() < b.size() : a < b;
 }
+
+// The file of one kind (apprfunc_<N>.pkl or apprfunc_<N>_opt.pkl) with the highest N, and how
+// many of that kind there are.
+struct Highest {
+  std::string name, digits;
+  int count = 0;
+};
 
 }  // namespace
 
@@ -202,15 +210,17 @@ GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::strin
   return config;
 }
 
-std::string select_gops_checkpoint(const std::string& run_dir, const std::string& iteration_file) {
+GopsCheckpointChoice select_gops_checkpoint(const std::string& run_dir,
+                                            const std::string& iteration_file) {
   const fs::path folder = fs::path(run_dir) / "apprfunc";
   std::error_code ec;
   if (!iteration_file.empty()) {
     const fs::path inside = folder / iteration_file;
     if (iteration_file.find('/') == std::string::npos && fs::is_regular_file(inside, ec)) {
-      return inside.string();
+      return {inside.string(), "read " + iteration_file + " (named by --iteration-file)"};
     }
-    if (fs::is_regular_file(iteration_file, ec)) return iteration_file;
+    if (fs::is_regular_file(iteration_file, ec))
+      return {iteration_file, "read " + iteration_file + " (named by --iteration-file)"};
     throw ToolError(inside.string() +
                     ": no such apprfunc file (named as the GOPS iteration "
                     "file)");
@@ -220,29 +230,45 @@ std::string select_gops_checkpoint(const std::string& run_dir, const std::string
                     ": missing; a GOPS run folder holds apprfunc/ with "
                     "apprfunc_<iteration>.pkl files");
   }
-  std::string best_name, best_digits;
+  Highest plain, opt;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
     const std::string name = entry.path().filename().string();
-    const std::string digits = iteration_digits(name);
-    if (digits.empty() || !entry.is_regular_file(ec)) continue;  // also skips *_opt.pkl
-    if (best_name.empty() || less_iteration(best_digits, digits)) {
-      best_name = name;
-      best_digits = digits;
+    if (!entry.is_regular_file(ec)) continue;
+    for (auto [kind, tail] : {std::pair{&plain, ".pkl"}, std::pair{&opt, "_opt.pkl"}}) {
+      const std::string digits = iteration_digits(name, tail);
+      if (digits.empty()) continue;
+      ++kind->count;
+      if (kind->name.empty() || less_iteration(kind->digits, digits)) {
+        kind->name = name;
+        kind->digits = digits;
+      }
     }
   }
   if (ec) throw ToolError(folder.string() + ": cannot list: " + ec.message());
-  if (best_name.empty()) {
+  if (plain.name.empty() && opt.name.empty()) {
     throw ToolError(folder.string() +
-                    ": no apprfunc_<iteration>.pkl files (apprfunc_<N>_opt.pkl "
-                    "files are only read when named)");
+                    ": no apprfunc_<iteration>.pkl or apprfunc_<iteration>_opt.pkl files");
   }
-  return (folder / best_name).string();
+  if (plain.name.empty()) {
+    return {(folder / opt.name).string(),
+            "read " + opt.name + ", the highest N of " + std::to_string(opt.count) +
+                " best-return snapshot file(s) apprfunc_<N>_opt.pkl (the run has no "
+                "apprfunc_<N>.pkl)"};
+  }
+  std::string note = "read " + plain.name + ", the highest N of " + std::to_string(plain.count) +
+                     " apprfunc_<N>.pkl file(s)";
+  if (!opt.name.empty())
+    note += "; the best-return snapshot " + opt.name + " is there too: --iteration-file " +
+            opt.name + " exports it";
+  return {(folder / plain.name).string(), note};
 }
 
 GopsRun read_gops_run(const std::string& run_dir, const std::string& iteration_file) {
   GopsRun run;
   run.config = read_gops_config((fs::path(run_dir) / "config.json").string());
-  run.checkpoint_path = select_gops_checkpoint(run_dir, iteration_file);
+  const GopsCheckpointChoice choice = select_gops_checkpoint(run_dir, iteration_file);
+  run.checkpoint_path = choice.path;
+  run.choice_note = choice.note;
   run.config.iteration_file = fs::path(run.checkpoint_path).filename().string();
   run.checkpoint_bytes = read_file_bytes(run.checkpoint_path);
   const CheckpointFormat format = detect_checkpoint_format(run.checkpoint_bytes);

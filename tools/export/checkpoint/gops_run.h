@@ -26,8 +26,15 @@ struct GopsConfig {
 };
 // clang-format on
 
+// The apprfunc file picked and why, for the user ("read apprfunc_8000_opt.pkl: ...").
+struct GopsCheckpointChoice {
+  std::string path;
+  std::string note;  // "read apprfunc_8000.pkl, the highest N of ..."
+};
+
 struct GopsRun {
   GopsConfig config;
+  std::string choice_note;                // GopsCheckpointChoice::note
   std::string checkpoint_path;            // run_dir/apprfunc/apprfunc_<iteration>.pkl
   std::vector<uint8_t> checkpoint_bytes;  // the bytes the tensors were read from
   TensorMap tensors;  // every key with its prefix ("policy.", "q.", ...); the caller picks
@@ -43,9 +50,10 @@ GopsConfig read_gops_config(const std::string& config_path);
 GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::string& config_path);
 
 // The apprfunc file to read: `iteration_file` if given (a name inside run_dir/apprfunc/, or a path
-// to an existing file), else apprfunc_<N>.pkl with the highest N. apprfunc_<N>_opt.pkl files
-// (GOPS's best-so-far snapshots) are skipped unless named explicitly.
-std::string select_gops_checkpoint(const std::string& run_dir, const std::string& iteration_file);
+// to an existing file), else apprfunc_<N>.pkl with the highest N, else (a run holding only GOPS's
+// best-return snapshots) apprfunc_<N>_opt.pkl with the highest N. N compares numerically.
+GopsCheckpointChoice select_gops_checkpoint(const std::string& run_dir,
+                                            const std::string& iteration_file);
 
 // config + selected checkpoint, read as a torch.save zip.
 GopsRun read_gops_run(const std::string& run_dir, const std::string& iteration_file = "");
