@@ -9,6 +9,7 @@ target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
 add_executable(test_export
   test_main.cc
+  test_activation_names_accept_pytorch_spelling.cc
   test_blob_writer_layout_crc_and_reproducibility.cc
   test_c_array_header.cc
   test_detection_finds_each_arch_prefix_and_norm.cc
@@ -127,6 +128,11 @@ export_cli_error("unknown_arch" EXPECT "--arch: unknown value 'cnn'"
   ARGS mlp.safetensors -o x.flip --arch cnn NEEDS cli_checkpoints)
 export_cli_error("unknown_activation" EXPECT "--activation: unknown activation 'swish'"
   ARGS mlp.safetensors -o x.flip --activation swish NEEDS cli_checkpoints)
+export_cli("pytorch_activation_names" EXPECT "wrote torch_names.flip: mlp"
+  ARGS mlp.safetensors -o torch_names.flip --force --activation nn.LeakyReLU --output-activation torch.nn.Tanh
+  NEEDS cli_checkpoints)
+export_cli_error("leaky_relu_with_another_slope" EXPECT "--activation: activation 'LeakyReLU\\(0.2\\)' is not supported .*negative_slope 0.01"
+  ARGS mlp.safetensors -o x.flip --activation "LeakyReLU(0.2)" NEEDS cli_checkpoints)
 export_cli_error("unknown_option" EXPECT "--frobnicate" ARGS mlp.safetensors -o x.flip --frobnicate)
 export_cli_error("action_low_without_action_high" EXPECT "--action-low needs --action-high"
   ARGS mlp.safetensors -o x.flip --activation relu --action-low -1,-1 NEEDS cli_checkpoints)

@@ -7,8 +7,10 @@
 
 namespace flipnet::tools {
 
-// relu leaky_relu elu selu gelu silu tanh sigmoid softplus identity, and GOPS 'linear' for
-// identity (case-insensitive). Throws ToolError naming `what` (e.g. "--activation") otherwise.
+// relu leaky_relu elu selu gelu silu tanh sigmoid softplus identity, GOPS 'linear' for identity,
+// and PyTorch's class names (LeakyReLU, nn.GELU, torch.nn.SiLU, ...), case-insensitive. A
+// parameter in parentheses must be the one the runtime computes (LeakyReLU(0.01), ELU(1.0),
+// Softplus(beta=1)). Throws ToolError naming `what` (e.g. "--activation") otherwise.
 blob::Activation parse_activation(const std::string& name, const std::string& what);
 
 // The canonical command-line name ("identity" for kIdentity).

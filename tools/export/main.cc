@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
   const char* help[] = {
       "flipnet|mlp|mlp-sn|lipsnet (default: detected)",
       "key prefix of the policy, e.g. 'policy.' (default: detected)",
-      "hidden activation: relu leaky_relu elu selu gelu silu tanh sigmoid softplus identity|linear",
+      "hidden activation: relu leaky_relu elu selu gelu silu tanh sigmoid softplus "
+      "identity|linear, or PyTorch names (LeakyReLU, nn.GELU)",
       "last-layer activation (FlipNet default tanh)",
       "FlipNet filter: 2d|1d (default: from the filter_kernel shape)",
       "FlipNet input norm: none|batch|layer (default: detected; must agree with the keys)",
