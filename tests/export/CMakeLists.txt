@@ -3,7 +3,9 @@ if(NOT TARGET flipnet_export)
   return()
 endif()
 
-add_library(flipnet_export_test_models STATIC test_models.cc)
+add_library(flipnet_export_test_models STATIC test_models.cc torch_fixtures.cc)
+target_compile_definitions(flipnet_export_test_models PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2)
 target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
@@ -19,6 +21,7 @@ add_executable(test_export
   test_reference_policy_follows_semantics.cc
   test_runtime_follows_reference_on_exported_blobs.cc
   test_self_test_vector.cc
+  test_sequential_gaps_and_unsupported_layers.cc
   test_spectral_kernel_matches_full_transforms.cc
   test_spectral_norm_fold_matches_hand_computation.cc
 )

@@ -29,6 +29,7 @@ add_library(flipnet_export STATIC
   reference_policy.cc
   runtime_check.cc
   self_test.cc
+  sequential_modules.cc
   spectral_kernel.cc
   spectral_norm.cc
   tensor_access.cc

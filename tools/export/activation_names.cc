@@ -111,6 +111,16 @@ blob::Activation parse_activation(const std::string& name, const std::string& wh
   throw ToolError(what + ": unknown activation '" + name + "' (" + kKnown + ")");
 }
 
+std::optional<blob::Activation> activation_of_torch_class(const std::string& class_name) {
+  if (class_name == "torch.nn.modules.linear Identity") return blob::Activation::kIdentity;
+  const std::string module = "torch.nn.modules.activation ";
+  if (class_name.compare(0, module.size(), module) != 0) return std::nullopt;
+  for (const auto& n : kNames) {
+    if (class_name.substr(module.size()) == n.pytorch) return n.activation;
+  }
+  return std::nullopt;
+}
+
 const char* activation_flag_name(blob::Activation activation) {
   for (const auto& n : kNames) {
     if (n.activation == activation) return n.name;

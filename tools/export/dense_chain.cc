@@ -1,9 +1,11 @@
 #include "tools/export/dense_chain.h"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 
 #include "tools/common/tool_error.h"
+#include "tools/export/sequential_modules.h"
 #include "tools/export/spectral_norm.h"
 #include "tools/export/tensor_access.h"
 
@@ -88,36 +90,83 @@ std::vector<std::string> dense_chain_keys(const TensorMap& tensors, const std::s
   return keys;
 }
 
-DenseChain read_dense_chain(const TensorMap& tensors, const std::string& prefix) {
-  std::map<int, bool> modules;  // index -> has a weight
+namespace {
+
+// What a module with parameters at a Sequential index is, when it is not an nn.Linear.
+std::string other_module_kind(const TensorMap& tensors, const std::string& base,
+                              const std::vector<std::string>& params) {
+  const auto has = [&](const char* p) {
+    return std::find(params.begin(), params.end(), p) != params.end();
+  };
+  if (has("running_mean") || has("running_var")) return "BatchNorm";
+  const auto weight = tensors.find(base + ".weight");
+  const bool vector_weight = weight != tensors.end() && weight->second.shape.size() == 1;
+  if (vector_weight && params.size() == 1) return "PReLU";
+  if (vector_weight && has("bias") && params.size() == 2) return "LayerNorm";
+  return "a module with parameters";
+}
+
+}  // namespace
+
+DenseChain read_dense_chain(const TensorMap& tensors, const std::string& prefix,
+                            const ModuleTree* modules) {
+  std::map<int, std::vector<std::string>> params;  // index -> parameter names
   for (const std::string& key : dense_chain_keys(tensors, prefix)) {
     int index = 0;
     std::string param;
     split_key(key, prefix, &index, &param);
-    if (!is_known_param(param))
-      throw ToolError("unsupported parameter '" + key +
-                      "': the exporter reads nn.Linear layers (weight, bias, spectral-norm "
-                      "weight_orig/weight_u/weight_v) in an nn.Sequential only");
-    modules[index] = modules[index] || is_weight_param(param);
+    params[index].push_back(param);
   }
   DenseChain chain;
-  int expected = 0;
-  for (const auto& [index, has_weight] : modules) {
-    if (index != expected || !has_weight)
-      throw ToolError("layers under '" + prefix + "': found module " + std::to_string(index) +
-                      (has_weight ? "" : " without a weight") + " where nn.Linear " +
-                      std::to_string(expected) +
-                      " was expected (Linear at 0, 2, 4, ... with parameter-free activations "
-                      "between)");
-    DenseSpec layer = read_layer(tensors, prefix + std::to_string(index), &chain.spectral_norm);
+  for (const auto& [index, names] : params) {
+    const std::string base = prefix + std::to_string(index);
+    const auto weight = tensors.find(base + ".weight");
+    const bool linear = std::all_of(names.begin(), names.end(), is_known_param) &&
+                        std::any_of(names.begin(), names.end(), is_weight_param) &&
+                        (weight == tensors.end() || weight->second.shape.size() == 2);
+    if (!linear) {
+      const std::string kind = other_module_kind(tensors, base, names);
+      const std::string key = kind == "BatchNorm" ? "running_mean" : names.front();
+      throw ToolError(kind + " at " + base + " (key '" + base + "." + key +
+                      "') is not supported: the exporter reads nn.Linear layers (weight, bias, "
+                      "spectral-norm weight_orig/weight_u/weight_v) with parameter-free modules "
+                      "(activations, Dropout) between");
+    }
+    DenseSpec layer = read_layer(tensors, base, &chain.spectral_norm);
     if (!chain.layers.empty() && layer.inputs != chain.layers.back().outputs)
       throw ToolError("layer '" + layer.source + "' takes " + std::to_string(layer.inputs) +
                       " inputs but '" + chain.layers.back().source + "' gives " +
                       std::to_string(chain.layers.back().outputs));
     chain.layers.push_back(std::move(layer));
-    expected += 2;
+    chain.indices.push_back(index);
   }
   if (chain.layers.empty()) throw ToolError("no nn.Linear layers under '" + prefix + "'");
+
+  const std::string container = prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1);
+  if (modules != nullptr) {
+    if (auto acts = sequential_activations(*modules, container, chain.indices)) {
+      chain.module_activations = std::move(*acts);
+      return chain;
+    }
+  }
+  const std::string unknown =
+      "; a state dict cannot tell what the parameter-free modules are: save the whole module "
+      "(torch.save(model)) so their classes are known";
+  if (chain.indices.front() != 0)
+    throw ToolError("the first nn.Linear under '" + prefix + "' is module " +
+                    std::to_string(chain.indices.front()) +
+                    ", not 0: modules before it have no "
+                    "parameters (Dropout? an activation of the input?)" +
+                    unknown);
+  for (size_t i = 1; i < chain.indices.size(); ++i) {
+    if (chain.indices[i] == chain.indices[i - 1] + 1)
+      throw ToolError("nn.Linear module " + prefix + std::to_string(chain.indices[i]) +
+                      " directly follows nn.Linear module " + prefix +
+                      std::to_string(chain.indices[i - 1]) +
+                      ": in an nn.Sequential nothing is between them, in an nn.ModuleList the "
+                      "forward decides" +
+                      unknown);
+  }
   return chain;
 }
 

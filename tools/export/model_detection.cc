@@ -56,28 +56,77 @@ void set_activations(std::vector<DenseSpec>* layers, Activation hidden, Activati
     (*layers)[i].activation = i + 1 == layers->size() ? output : hidden;
 }
 
+struct ActivationFlags {
+  std::optional<Activation> hidden, output;
+  const char* hidden_name;
+  const char* output_name;
+};
+
+// From the module classes of a whole-module pickle: each layer's own activation, unless a flag
+// overrides it (a warning); config.json must agree with them.
+void module_chain_activations(const Build& b, const DenseChain& chain,
+                              std::vector<DenseSpec>* layers, const ActivationFlags& f,
+                              const Known& hidden, const Known& output) {
+  bool warned_hidden = false, warned_output = false;
+  for (size_t i = 0; i < layers->size(); ++i) {
+    const bool last = i + 1 == layers->size();
+    const Activation from_module = chain.module_activations[i];
+    const Known& known = last ? output : hidden;
+    const std::string where = "the module classes of '" + (*layers)[i].source + "'s Sequential";
+    if (known.from_config && known.value && *known.value != from_module)
+      throw ToolError(known.from + " '" + activation_flag_name(*known.value) + "' disagrees with " +
+                      where + " ('" + activation_flag_name(from_module) + "' after layer " +
+                      (*layers)[i].source + ")");
+    const std::optional<Activation>& flag = last ? f.output : f.hidden;
+    bool& warned = last ? warned_output : warned_hidden;
+    if (flag && *flag != from_module && !warned) {
+      b.warn(std::string(last ? f.output_name : f.hidden_name) + " " + activation_flag_name(*flag) +
+             " overrides " + where + " ('" + activation_flag_name(from_module) + "' after layer " +
+             (*layers)[i].source + ")");
+      warned = true;
+    }
+    (*layers)[i].activation = flag ? *flag : from_module;
+  }
+}
+
+// Activations of one chain, in order: the flag, the module classes, config.json or the public
+// code's default (`hidden`, `output`).
+void chain_activations(const Build& b, const DenseChain& chain, std::vector<DenseSpec>* layers,
+                       const ActivationFlags& f, const Known& hidden, const Known& output,
+                       const std::string& missing_hidden) {
+  if (!chain.module_activations.empty())
+    return module_chain_activations(b, chain, layers, f, hidden, output);
+  const bool has_hidden = layers->size() > 1;
+  const Activation h = has_hidden ? pick(b, f.hidden, f.hidden_name, hidden, missing_hidden)
+                                  : f.hidden.value_or(Activation::kIdentity);
+  const Activation out = pick(b, f.output, f.output_name, output, "no output activation known");
+  set_activations(layers, h, out);
+}
+
 // Hidden and output activations of the policy MLP (LipsNet: of f).
-void policy_activations(const Build& b, ModelSpec* spec, Known hidden, Known output,
-                        const std::string& missing_hidden) {
+void policy_activations(const Build& b, const DenseChain& chain, ModelSpec* spec, Known hidden,
+                        Known output, const std::string& missing_hidden) {
   if (b.gops != nullptr) {
     hidden = {gops_activation(b.gops->hidden_activation, "policy_hidden_activation"),
               "config.json policy_hidden_activation", true};
     output = {gops_activation(b.gops->output_activation, "policy_output_activation"),
               "config.json policy_output_activation", true};
   }
-  const bool has_hidden = spec->policy.size() > 1;
-  const Activation h = has_hidden ? pick(b, b.o.activation, "--activation", hidden, missing_hidden)
-                                  : b.o.activation.value_or(Activation::kIdentity);
-  const Activation out =
-      pick(b, b.o.output_activation, "--output-activation", output, "no output activation known");
-  set_activations(&spec->policy, h, out);
+  chain_activations(b, chain, &spec->policy,
+                    {b.o.activation, b.o.output_activation, "--activation", "--output-activation"},
+                    hidden, output, missing_hidden);
+}
+
+DenseChain read_chain(const Build& b, const std::string& prefix) {
+  return read_dense_chain(b.tensors(), prefix, &b.source.modules);
 }
 
 void build_flipnet(const Build& b, ModelSpec* spec) {
   spec->architecture = blob::Architecture::kFlipNet;
   spec->source_architecture = blob::SourceArchitecture::kFlipNet;
-  spec->policy = read_dense_chain(b.tensors(), b.key("mlp.")).layers;
-  policy_activations(b, spec, {}, {Activation::kTanh, "FlipNet.py default (nn.Tanh)"},
+  const DenseChain chain = read_chain(b, b.key("mlp."));
+  spec->policy = chain.layers;
+  policy_activations(b, chain, spec, {}, {Activation::kTanh, "FlipNet.py default (nn.Tanh)"},
                      "FlipNet.py has no default hidden activation (its example uses nn.GELU) and "
                      "a state dict stores none");
   read_flipnet_filter(b.tensors(), b.layout.prefix, spec->policy.front().inputs, b.o, spec);
@@ -97,10 +146,12 @@ void build_k_network(const Build& b, ModelSpec* spec, const std::string& global_
     return;
   }
   spec->lipschitz_k = blob::LipschitzK::kLocal;
-  spec->k_net = read_dense_chain(b.tensors(), local_prefix).layers;
-  const Activation h = pick(b, b.o.k_activation, "--k-activation", hidden, "");
-  const Activation out = pick(b, b.o.k_output_activation, "--k-output-activation", output, "");
-  set_activations(&spec->k_net, h, out);
+  const DenseChain chain = read_chain(b, local_prefix);
+  spec->k_net = chain.layers;
+  chain_activations(
+      b, chain, &spec->k_net,
+      {b.o.k_activation, b.o.k_output_activation, "--k-activation", "--k-output-activation"},
+      hidden, output, "");
   if (spec->k_net.back().outputs != 1)
     throw ToolError("the local K network '" + local_prefix + "' gives " +
                     std::to_string(spec->k_net.back().outputs) + " outputs, expected 1");
@@ -110,16 +161,17 @@ void build_lipsnet(const Build& b, ModelSpec* spec) {
   spec->architecture = blob::Architecture::kLipsNet;
   spec->source_architecture = blob::SourceArchitecture::kLipsNet;
   const bool gops = b.layout.kind == LayoutKind::kGopsLipsNet;
-  spec->policy = read_dense_chain(b.tensors(), b.key(gops ? "pi.mlp." : "f_net.")).layers;
+  const DenseChain chain = read_chain(b, b.key(gops ? "pi.mlp." : "f_net."));
+  spec->policy = chain.layers;
   if (gops) {
-    policy_activations(b, spec, {}, {Activation::kIdentity, "GOPS default ('linear')"},
+    policy_activations(b, chain, spec, {}, {Activation::kIdentity, "GOPS default ('linear')"},
                        "GOPS has no default hidden activation and no config.json "
                        "policy_hidden_activation was read");
     build_k_network(b, spec, b.key("pi.K.K"), b.key("pi.K.K."),
                     {Activation::kTanh, "GOPS lipsnet.py (nn.Tanh)", false},
                     {Activation::kSoftplus, "GOPS lipsnet.py (nn.Softplus)", false});
   } else {
-    policy_activations(b, spec, {Activation::kRelu, "lipsnet.py default (nn.ReLU)"},
+    policy_activations(b, chain, spec, {Activation::kRelu, "lipsnet.py default (nn.ReLU)"},
                        {Activation::kIdentity, "lipsnet.py default (nn.Identity)"}, "");
     build_k_network(b, spec, b.key("k_net.k"), b.key("k_net.k."),
                     {Activation::kTanh, "lipsnet.py default (nn.Tanh)", false},
@@ -140,14 +192,13 @@ void build_lipsnet(const Build& b, ModelSpec* spec) {
 
 void build_mlp(const Build& b, ModelSpec* spec) {
   spec->architecture = blob::Architecture::kMlp;
-  const DenseChain chain =
-      read_dense_chain(b.tensors(), b.key(b.layout.kind == LayoutKind::kGopsMlp ? "pi." : ""));
+  const DenseChain chain = read_chain(b, b.key(b.layout.kind == LayoutKind::kGopsMlp ? "pi." : ""));
   spec->source_architecture = chain.spectral_norm ? blob::SourceArchitecture::kSpectralNormMlp
                                                   : blob::SourceArchitecture::kMlp;
   spec->policy = chain.layers;
   const bool gops = b.layout.kind == LayoutKind::kGopsMlp;
   policy_activations(
-      b, spec, {},
+      b, chain, spec, {},
       {Activation::kIdentity, gops ? "GOPS default ('linear')" : "nn.Identity (mlp() default)"},
       gops ? "GOPS has no default hidden activation and no config.json "
              "policy_hidden_activation was read"

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tools/export/checkpoint/gops_run.h"
+#include "tools/export/checkpoint/module_tree.h"
 #include "tools/export/checkpoint/tensor.h"
 
 namespace flipnet::tools {
@@ -17,6 +18,7 @@ struct CheckpointSource {
   std::string sha256;  // hex SHA-256 of the checkpoint file read (for a GOPS run: the .pkl)
   TensorMap tensors;
   std::optional<GopsConfig> gops;
+  ModuleTree modules;  // a whole-module pickle's classes and attributes; empty for a state dict
   std::vector<std::string> notes;  // what was chosen where the file left a choice, for the user
 };
 
