@@ -12,6 +12,7 @@ add_executable(test_checkpoint
   test_torch_zip_refusals.cc
   test_torch_zip_values.cc
   test_torch_zip_views.cc
+  test_whole_modules_and_wrapped_state_dicts.cc
 )
 target_include_directories(test_checkpoint PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(test_checkpoint PRIVATE ${FLIPNET_WARNINGS})

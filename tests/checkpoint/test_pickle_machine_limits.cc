@@ -82,8 +82,11 @@ TEST_CASE("pickle: malformed input gives a ToolError with the offset") {
   CHECK_THROWS_WITH(run("\x80\x01N."s), Contains("pickle protocol 1 is not supported"));
   CHECK_THROWS_WITH(run("\x80\x06N."s), Contains("pickle protocol 6 is not supported"));
   CHECK_THROWS_WITH(run("\x80\x02"
-                        "I1\n."s),
-                    Contains("offset 0x2: pickle opcode 0x49 ('I') is not supported"));
+                        "F1.5\n."s),
+                    Contains("offset 0x2: pickle opcode 0x46 ('F') is not supported"));
+  CHECK_THROWS_WITH(run("I1x\n."s), Contains("offset 0x0: INT '1x' is not an int64"));
+  CHECK_THROWS_WITH(run("I99999999999999999999\n."s), Contains("is not an int64"));
+  CHECK_THROWS_WITH(run("I12"s), Contains("INT has no newline"));
   CHECK_THROWS_WITH(run("\x80\x02N"s), Contains("offset 0x3: pickle ends without STOP"));
   CHECK_THROWS_WITH(run("\x80\x02\x8c\x02\xc3\x28."s), Contains("SHORT_BINUNICODE is not UTF-8"));
   CHECK_THROWS_WITH(run("\x80\x04\x95\xff\x00\x00\x00\x00\x00\x00\x00N."s),

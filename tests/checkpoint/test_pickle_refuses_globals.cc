@@ -73,6 +73,73 @@ TEST_CASE("pickle: whitelisted callables cannot be misused") {
                     Contains("argument 1 is a None, not a storage"));
 }
 
+TEST_CASE("pickle: module classes stay names; they are never called") {
+  // NEWOBJ of a class with no arguments, then BUILD with its __dict__: an inert object.
+  const PickleTree tree =
+      run("\x80\x02"
+          "c__main__\nActor\n)\x81}X\x01\x00\x00\x00"
+          "pK\x02sb."s);
+  REQUIRE(tree.root().kind == PickleValue::Kind::kObject);
+  CHECK(pickle_class_name(tree.root()) == "__main__ Actor");
+  REQUIRE(tree.root().object_state != nullptr);
+  CHECK(tree.root().object_state->dict->entries.size() == 1);
+  // Protocol 0/1: copyreg._reconstructor(cls, object, None), INT for bools and ints.
+  const PickleTree old =
+      run("ccopy_reg\n_reconstructor\n(ctorch.nn.modules.linear\nLinear\nc__builtin__\nobject\nNtR"
+          "}(X\x01\x00\x00\x00"
+          "aI01\nX\x01\x00\x00\x00"
+          "bI-7\nub."s);
+  REQUIRE(old.root().kind == PickleValue::Kind::kObject);
+  CHECK(pickle_class_name(old.root()) == "torch.nn.modules.linear Linear");
+  const auto& entries = old.root().object_state->dict->entries;
+  REQUIRE(entries.size() == 2);
+  CHECK(entries[0].second->kind == PickleValue::Kind::kBool);
+  CHECK(entries[0].second->boolean);
+  CHECK(entries[1].second->integer == -7);
+  // set([...]) and EMPTY_SET/ADDITEMS become lists.
+  CHECK(run("\x80\x02"
+            "c__builtin__\nset\n]X\x01\x00\x00\x00"
+            "xa\x85R."s)
+            .root()
+            .items.size() == 1);
+  CHECK(run("\x80\x04\x8f(K\x01K\x02\x90."s).root().items.size() == 2);
+
+  // Calling a class would run its code: refused, naming it.
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "c__main__\nActor\n(K\x01tR."s),
+                    Contains("REDUCE calls class '__main__ Actor' with arguments"));
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "c__main__\nActor\n)R."s),
+                    Contains("REDUCE calls class '__main__ Actor'"));
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "c__main__\nActor\n)\x81K\x01"
+                        "b."s),
+                    Contains("BUILD of a '__main__ Actor' object with a int state"));
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "c__main__\nActor\n)\x81}b}b."s),
+                    Contains("BUILD twice"));
+  // The helpers of whole modules cannot be misused either.
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "cbuiltins\nobject\n)R."s),
+                    Contains("builtins object may only appear inside copyreg _reconstructor"));
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "ccopyreg\n_reconstructor\n(K\x01K\x02NtR."s),
+                    Contains("copyreg _reconstructor is read only as (class, object, None)"));
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "cbuiltins\nset\n(K\x01tR."s),
+                    Contains("set() takes one list here"));
+  // Class-like names from the standard library, numpy and torch proper are not module classes.
+  for (const char* name :
+       {"cos\nPathLike\n.", "csubprocess\nPopen\n.", "cbuiltins\nException\n.", "ctorch\nTensor\n.",
+        "ctorch.optim.adam\nAdam\n.", "ccollections\nChainMap\n.", "cnumpy\nDtype\n."}) {
+    INFO(name);
+    CHECK_THROWS_WITH(run("\x80\x02"s + name), Contains("is not allowed"));
+  }
+  CHECK_THROWS_WITH(run("\x80\x02"
+                        "ctorch.optim.adam\nAdam\n."s),
+                    Contains("an optimizer object (not its state_dict()) cannot be read"));
+}
+
 TEST_CASE("pickle: the whitelist builds the expected values") {
   // OrderedDict(); BINPERSID storage; _rebuild_tensor_v2; _rebuild_parameter; SETITEMS; BUILD.
   const std::string pid =

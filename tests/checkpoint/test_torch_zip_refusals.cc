@@ -10,6 +10,7 @@ namespace flipnet::tools {
 namespace {
 
 using Catch::Contains;
+using namespace std::string_literals;
 
 CheckpointSource read_fixture(const std::string& name) {
   return read_checkpoint(test::fixture(name));
@@ -25,24 +26,24 @@ TEST_CASE("refused: TorchScript archive") {
                     Contains("TorchScript") && Contains("state_dict()"));
 }
 
-TEST_CASE("refused: torch.save(model) whole-module pickles") {
-  CHECK_THROWS_WITH(read_fixture("whole_module.pt"),
-                    Contains("'torch.nn.modules.container Sequential' is not allowed") &&
-                        Contains("save model.state_dict() instead"));
-  CHECK_THROWS_WITH(
-      read_fixture("whole_module_user_class.pt"),
-      Contains("'__main__ PolicyNet' is not allowed") && Contains("model.state_dict()"));
-}
-
-TEST_CASE("refused: nested training checkpoint, with the key to save instead") {
-  CHECK_THROWS_WITH(read_fixture("nested_training_checkpoint.pt"),
-                    Contains("entry 'model' has type OrderedDict, not tensor") &&
-                        Contains("torch.save(checkpoint['model'], path)"));
+TEST_CASE("refused: a whole module holding what is not a module, tensor or plain value") {
+  test::ScratchDir dir;
+  // torch.save(model) where model.stats is a numpy array: refused by name, never imported.
+  const std::string pickle =
+      "\x80\x02"
+      "c__main__\nNet\n)\x81}X\x05\x00\x00\x00stats"
+      "cnumpy\nzeros\n)Rsb."s;
+  test::write_bytes(dir.path("numpy_attr.pt"),
+                    test::make_stored_zip({{"archive/data.pkl", {pickle.begin(), pickle.end()}}}));
+  CHECK_THROWS_WITH(read_checkpoint(dir.path("numpy_attr.pt")),
+                    Contains("offset 0x1d: pickle GLOBAL 'numpy zeros' is not allowed") &&
+                        Contains("numpy arrays are not supported"));
 }
 
 TEST_CASE("refused: top level is not a dict") {
   CHECK_THROWS_WITH(read_fixture("top_level_list.pt"),
-                    Contains("data.pkl top level has type list, expected a state dict"));
+                    Contains("data.pkl top level has type list, expected a state dict") &&
+                        Contains("a whole module"));
 }
 
 TEST_CASE("refused: compressed zip records") {

@@ -24,6 +24,7 @@ add_executable(test_export
   test_sequential_gaps_and_unsupported_layers.cc
   test_spectral_kernel_matches_full_transforms.cc
   test_spectral_norm_fold_matches_hand_computation.cc
+  test_whole_modules_and_wrapped_checkpoints_export.cc
 )
 target_link_libraries(test_export PRIVATE flipnet_export_test_models Catch2::Catch2)
 target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
@@ -116,6 +117,18 @@ set_tests_properties(export_cli.make_opt_only_run export_cli.make_opt_only_run_a
 export_cli("export_a_gops_run_with_only_opt_files"
   EXPECT "note: GOPS run: read apprfunc_8000_opt.pkl, the highest N of 1 best-return snapshot.*\nflipnet-export: wrote opt.flip: mlp .*prefix 'policy.'"
   ARGS opt_only_run -o opt.flip --force NEEDS cli_opt_only_run)
+set(torch_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/torch)
+export_cli("export_a_wrapped_training_checkpoint"
+  EXPECT "note: took the state dict under key 'actor/state_dict'.*\nflipnet-export: wrote wrapped.flip: mlp"
+  ARGS ${torch_fixtures}/actor_critic_checkpoint.pt -o wrapped.flip --force --activation tanh)
+export_cli("export_with_key" EXPECT "note: took the state dict under key 'pi_b' \\(--key\\)"
+  ARGS ${torch_fixtures}/two_policies_checkpoint.pt -o key.flip --force --activation tanh --key pi_b)
+export_cli_error("wrapped_checkpoint_with_two_policies" EXPECT "several state dicts hold a policy: 'pi_a', 'pi_b'; choose one with --key NAME"
+  ARGS ${torch_fixtures}/two_policies_checkpoint.pt -o x.flip --activation tanh)
+export_cli("export_a_whole_module" EXPECT "note: read the whole module \\(torch.nn.modules.container Sequential\\).*wrote module.flip: mlp"
+  ARGS ${torch_fixtures}/dropout_mlp_module.pt -o module.flip --force FIXTURE cli_module_blob)
+export_cli("inspect_shows_the_entry_read" EXPECT "0: 3 -> 8  relu.*source_entry=whole module \\(torch.nn.modules.container Sequential\\)"
+  ARGS --inspect module.flip NEEDS cli_module_blob)
 export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
 

@@ -39,7 +39,8 @@ struct BlobPlan {
 BlobPlan plan_blob(const ModelSpec& spec, const SelfTestVector& self_test);
 
 // The metadata lines: exporter_version, source_path, source_format, source_sha256,
-// source_architecture, source_layout, source_prefix, [source_iteration_file], created_by_flags.
+// source_architecture, source_layout, source_prefix, [source_iteration_file], [source_entry],
+// [source_stochastic_head], created_by_flags.
 std::string blob_metadata(const ModelSpec& spec);
 
 const char* source_architecture_name(blob::SourceArchitecture arch);

@@ -192,6 +192,7 @@ std::string describe_flags(const ExportOptions& o) {
     s << flag << ' ' << value;
   };
   if (!o.iteration_file.empty()) add("--iteration-file", o.iteration_file);
+  if (!o.state_dict_key.empty()) add("--key", "'" + o.state_dict_key + "'");
   if (o.arch) add("--arch", arch_flag_name(*o.arch));
   if (o.prefix) add("--prefix", "'" + *o.prefix + "'");
   if (o.activation) add("--activation", activation_flag_name(*o.activation));

@@ -20,6 +20,7 @@ enum class NormFlag { kNone, kBatch, kLayer };
 struct ExportOptions {
   std::string input;           // checkpoint file or GOPS run directory
   std::string iteration_file;  // --iteration-file: GOPS apprfunc file inside the run ("" = newest)
+  std::string state_dict_key;  // --key: the state dict inside a torch.save wrapper ("" = detect)
   std::optional<ArchFlag> arch;
   std::optional<std::string> prefix;
   std::optional<blob::Activation> activation;         // hidden layers (LipsNet: of f)

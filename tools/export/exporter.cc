@@ -1,5 +1,6 @@
 #include "tools/export/exporter.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -8,6 +9,7 @@
 #include "tools/export/blob_plan.h"
 #include "tools/export/blob_writer.h"
 #include "tools/export/can_binding.h"
+#include "tools/export/key_layout.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/number_format.h"
 #include "tools/export/runtime_check.h"
@@ -44,9 +46,31 @@ ExportResult export_from_source(const CheckpointSource& source, const ExportOpti
   return result;
 }
 
+namespace {
+
+// A wrapper's state dict is taken when its keys hold a policy layout and no part of its path
+// names a training network ('critic', 'actor_target', ...).
+bool is_policy_state_dict(const std::string& path, const TensorMap& tensors,
+                          const std::optional<std::string>& prefix) {
+  size_t start = 0;
+  while (start <= path.size()) {
+    const size_t slash = std::min(path.find('/', start), path.size());
+    if (is_training_network_name(path.substr(start, slash - start))) return false;
+    start = slash + 1;
+  }
+  return !find_key_layouts(tensors, prefix).empty();
+}
+
+}  // namespace
+
 ExportResult export_blob(const ExportOptions& options) {
   check_flag_combinations(options);  // before the (possibly slow) read
-  const CheckpointSource source = read_checkpoint(options.input, options.iteration_file);
+  StateDictChoice choice;
+  choice.key = options.state_dict_key;
+  choice.recognised = [&options](const std::string& path, const TensorMap& tensors) {
+    return is_policy_state_dict(path, tensors, options.prefix);
+  };
+  const CheckpointSource source = read_checkpoint(options.input, options.iteration_file, choice);
   return export_from_source(source, options);
 }
 

@@ -62,14 +62,7 @@ std::set<std::string> chain_prefixes(const TensorMap& t) {
 bool is_skipped_root(const std::string& prefix) {
   const std::string root = prefix.substr(0, prefix.find('.'));
   if (root.empty() || prefix.find('.') == std::string::npos) return false;
-  if (root == "policy_target" || root == "log_alpha" || root == "value" || root == "v" ||
-      ends_with(root, "_target"))
-    return true;
-  if (root[0] == 'q' && std::all_of(root.begin() + 1, root.end(), [](char c) {
-        return std::isdigit(static_cast<unsigned char>(c));
-      }))
-    return true;
-  return root.compare(0, 5, "value") == 0;
+  return is_training_network_name(root);
 }
 
 std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
@@ -131,6 +124,18 @@ std::string list_layouts(const std::vector<KeyLayout>& layouts) {
 }
 
 }  // namespace
+
+bool is_training_network_name(const std::string& root) {
+  if (root.empty()) return false;
+  if (root == "policy_target" || root == "log_alpha" || root == "value" || root == "v" ||
+      ends_with(root, "_target") || root.compare(0, 6, "critic") == 0)
+    return true;
+  if (root[0] == 'q' && std::all_of(root.begin() + 1, root.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      }))
+    return true;
+  return root.compare(0, 5, "value") == 0;
+}
 
 const char* layout_kind_name(LayoutKind kind) {
   switch (kind) {

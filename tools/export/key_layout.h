@@ -37,6 +37,10 @@ std::vector<KeyLayout> find_key_layouts(const TensorMap& tensors,
 KeyLayout select_key_layout(const TensorMap& tensors, const std::optional<ArchFlag>& arch,
                             const std::optional<std::string>& prefix);
 
+// A network name that belongs to training, not to the policy: policy_target, *_target, q, q1..,
+// v, value*, log_alpha, critic*. Applies to key prefixes and to wrapper-dict keys alike.
+bool is_training_network_name(const std::string& name);
+
 ArchFlag layout_arch(const KeyLayout& layout);
 std::string describe_layout(const KeyLayout& layout);  // "FlipNet at prefix 'policy.'"
 const char* layout_kind_name(LayoutKind kind);         // "GOPS DetermPolicy (pi.{2j})"

@@ -48,7 +48,7 @@ constexpr const char* kFooter = R"(Defaults (docs/exporter.md says where each co
 be a checkpoint or an existing .flip blob. An existing output is replaced only with --force.)";
 
 struct Cli {
-  std::string input, output, inspect, c_array, iteration_file;
+  std::string input, output, inspect, c_array, iteration_file, key;
   bool force = false;
   std::map<std::string, std::string> values;  // model flag -> text, as given
   std::string dbc, obs, act;                  // the CAN binding (docs/exporter.md)
@@ -70,6 +70,7 @@ ft::ExportOptions to_options(const Cli& cli) {
   ft::ExportOptions o;
   o.input = cli.input;
   o.iteration_file = cli.iteration_file;
+  o.state_dict_key = cli.key;
   auto get = [&cli](const char* flag) -> const std::string* {
     const auto it = cli.values.find(flag);
     return it == cli.values.end() ? nullptr : &it->second;
@@ -108,7 +109,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 int run_inspect(const Cli& cli) {
   if (!cli.input.empty() || !cli.output.empty() || !cli.c_array.empty() || !cli.values.empty() ||
-      cli.force || !cli.iteration_file.empty() || cli.has_binding_flags())
+      cli.force || !cli.iteration_file.empty() || !cli.key.empty() || cli.has_binding_flags())
     throw ToolError("--inspect takes only the blob to inspect, no other arguments");
   const ft::InspectReport report = ft::inspect_blob(ft::read_file_bytes(cli.inspect), cli.inspect);
   std::cout << report.text;
@@ -131,9 +132,11 @@ int run_export(const Cli& cli) {
       throw ToolError(cli.input +
                       " is already a FlipNet blob; use --inspect, or --c-array NAME to "
                       "turn it into a header");
-    if (!cli.values.empty() || !cli.iteration_file.empty() || cli.has_binding_flags()) {
+    if (!cli.values.empty() || !cli.iteration_file.empty() || !cli.key.empty() ||
+        cli.has_binding_flags()) {
       const std::string flag = !cli.values.empty()       ? cli.values.begin()->first
                                : cli.has_binding_flags() ? "--dbc/--obs/--act"
+                               : !cli.key.empty()        ? "--key"
                                                          : "--iteration-file";
       throw ToolError(flag + " does not apply when the input " + cli.input + " is already a blob");
     }
@@ -177,6 +180,9 @@ int main(int argc, char** argv) {
   app.add_option(
       "--iteration-file", cli.iteration_file,
       "GOPS run: apprfunc file to use (default: highest apprfunc_<N>.pkl, else highest _opt.pkl)");
+  app.add_option("--key", cli.key,
+                 "torch.save dict holding several objects: the state dict to read, e.g. 'model' "
+                 "or 'actor/state_dict' (default: the one with a policy layout)");
   app.add_flag("--force", cli.force, "replace an existing output");
   const char* help[] = {
       "flipnet|mlp|mlp-sn|lipsnet (default: detected)",

@@ -297,6 +297,7 @@ ModelSpec build_model_spec(const CheckpointSource& source, const ExportOptions& 
   spec.source.prefix = layout.prefix;
   spec.source.layout = describe_layout(layout);
   spec.source.iteration_file = b.gops != nullptr ? b.gops->iteration_file : "";
+  spec.source.entry = source.entry;
   spec.source.flags = describe_flags(o);
   return spec;
 }

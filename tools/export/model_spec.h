@@ -33,6 +33,7 @@ struct SourceInfo {
   std::string prefix;          // key prefix of the policy, e.g. "policy."
   std::string layout;          // what the keys looked like, e.g. "GOPS DetermPolicy (pi.{2j})"
   std::string iteration_file;  // GOPS runs: the apprfunc file used
+  std::string entry;           // inside the file: "key 'model'", "whole module (...)", or ""
   std::string flags;           // describe_flags()
 };
 

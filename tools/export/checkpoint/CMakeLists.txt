@@ -14,10 +14,14 @@ add_library(flipnet_checkpoint STATIC
   element_type.cc
   file_bytes.cc
   gops_run.cc
+  module_state_dict.cc
+  pickle_globals.cc
   pickle_machine.cc
+  pickle_torch_args.cc
   printable_text.cc
   safetensors_file.cc
   sha256_hex.cc
+  state_dict_entry.cc
   tensor_shape.cc
   torch_checkpoint.cc
   zip_archive.cc

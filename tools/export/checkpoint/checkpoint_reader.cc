@@ -11,12 +11,26 @@
 
 namespace flipnet::tools {
 
+namespace {
+
+void refuse_key(const StateDictChoice& choice, const std::string& path, const char* what) {
+  if (!choice.key.empty())
+    throw ToolError(path + ": --key " + choice.key +
+                    " picks a state dict inside a torch.save "
+                    "file, but this is " +
+                    what);
+}
+
+}  // namespace
+
 CheckpointSource read_checkpoint(const std::string& path_or_run_dir,
-                                 const std::string& gops_iteration_file) {
+                                 const std::string& gops_iteration_file,
+                                 const StateDictChoice& choice) {
   CheckpointSource source;
   source.path = path_or_run_dir;
   std::error_code ec;
   if (std::filesystem::is_directory(path_or_run_dir, ec)) {
+    refuse_key(choice, path_or_run_dir, "a GOPS run folder (its apprfunc files are state dicts)");
     GopsRun run = read_gops_run(path_or_run_dir, gops_iteration_file);
     source.format = "gops-run";
     source.sha256 = sha256_hex(run.checkpoint_bytes);
@@ -34,8 +48,17 @@ CheckpointSource read_checkpoint(const std::string& path_or_run_dir,
   refuse_unreadable_format(format, bytes, path_or_run_dir);
   if (format == CheckpointFormat::kTorchZip) {
     source.format = "torch-zip";
-    source.tensors = read_torch_zip(bytes, path_or_run_dir);
+    TorchCheckpoint read = read_torch_checkpoint(bytes, path_or_run_dir, choice);
+    source.tensors = std::move(read.tensors);
+    source.modules = std::move(read.modules);
+    const std::string module =
+        source.modules.empty() ? "" : "whole module (" + source.modules.at("").class_name + ")";
+    source.entry = read.entry.empty()
+                       ? module
+                       : "key '" + read.entry + "'" + (module.empty() ? "" : ", ") + module;
+    if (!read.note.empty()) source.notes.push_back(read.note);
   } else {
+    refuse_key(choice, path_or_run_dir, "a safetensors file (one flat state dict)");
     source.format = "safetensors";
     source.tensors = read_safetensors(bytes, path_or_run_dir);
   }

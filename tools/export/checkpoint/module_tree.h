@@ -11,9 +11,9 @@
 namespace flipnet::tools {
 
 struct ModuleRecord {
-  std::string class_name;                 // "torch.nn.modules.activation ReLU" (module, class)
-  std::vector<std::string> children;      // _modules names, in order
-  std::map<std::string, double> numbers;  // bool, int and float attributes
+  std::string class_name;                    // "torch.nn.modules.activation ReLU" (module, class)
+  std::vector<std::string> children;         // _modules names, in order
+  std::map<std::string, double> numbers;     // bool, int and float attributes
   std::map<std::string, std::string> texts;  // str attributes; class references as "module Name"
 };
 

@@ -1,18 +1,18 @@
 #include "tools/export/checkpoint/pickle_machine.h"
 
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/pickle_globals.h"
+#include "tools/export/checkpoint/pickle_torch_args.h"
 #include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {
 
 using Kind = PickleValue::Kind;
-
-const char kAllowedGlobals[] =
-    "allowed: collections OrderedDict, torch._utils _rebuild_tensor_v2, torch._utils "
-    "_rebuild_parameter, torch._utils _rebuild_parameter_with_state, torch <Type>Storage";
 
 std::string hex(uint64_t value) {
   static const char kDigits[] = "0123456789abcdef";
@@ -22,31 +22,6 @@ std::string hex(uint64_t value) {
     value >>= 4;
   } while (value != 0);
   return "0x" + out;
-}
-
-// Why a refused GLOBAL is there, when it is recognisable.
-std::string refusal_hint(const std::string& module, const std::string& name) {
-  if (module == "torch" && name == "UntypedStorage") {
-    return "; untyped storages (float8 and other types without a torch.<Type>Storage class) "
-           "cannot be read; convert the tensors to float32 before saving";
-  }
-  if (module == "torch._utils" && name == "_rebuild_tensor_v3") {
-    return "; this tensor type (float8 or newer) cannot be read; convert the tensors to float32 "
-           "before saving";
-  }
-  if ((module == "torch._utils" && name.find("qtensor") != std::string::npos) ||
-      (module == "torch" && name.rfind("Q", 0) == 0 && name.find("Storage") != std::string::npos)) {
-    return "; quantized tensors are not supported; save the float model's state_dict()";
-  }
-  if (module.rfind("numpy", 0) == 0) {
-    return "; numpy arrays are not supported; store torch tensors in the state dict";
-  }
-  const bool class_like = !name.empty() && name[0] >= 'A' && name[0] <= 'Z';
-  if (module.rfind("torch.nn", 0) == 0 || module == "__main__" || class_like) {
-    return "; this looks like torch.save(model) of a whole module, which refers to its Python "
-           "classes; save model.state_dict() instead: torch.save(model.state_dict(), path)";
-  }
-  return "";
 }
 
 }  // namespace
@@ -77,8 +52,18 @@ const char* pickle_kind_name(Kind kind) {
       return "storage";
     case Kind::kTensor:
       return "tensor";
+    case Kind::kClass:
+      return "class";
+    case Kind::kObject:
+      return "object";
   }
   return "?";
+}
+
+std::string pickle_class_name(const PickleValue& value) {
+  if (value.kind == Kind::kClass) return value.module + " " + value.text;
+  if (value.kind == Kind::kObject) return pickle_class_name(*value.object_class);
+  return "";
 }
 
 class PickleMachine {
@@ -197,6 +182,9 @@ class PickleMachine {
 
   void op_global(const std::string& module, const std::string& name);
   void op_reduce(const char* op);
+  void op_build();
+  void op_int();
+  PickleValue* make_object(const PickleValue* cls);
   void op_persistent_id();
   void set_item(PickleValue* dict, PickleValue* key, PickleValue* value);
   PickleValue* rebuild_tensor(const PickleValue& args);
@@ -215,18 +203,12 @@ class PickleMachine {
 };
 
 void PickleMachine::op_global(const std::string& module, const std::string& name) {
-  const bool allowed =
-      (module == "collections" && name == "OrderedDict") ||
-      (module == "torch._utils" && (name == "_rebuild_tensor_v2" || name == "_rebuild_parameter" ||
-                                    name == "_rebuild_parameter_with_state")) ||
-      (module == "torch" && storage_class_type(name).has_value());
-  if (!allowed) {
-    fail("pickle GLOBAL '" + printable(module) + " " + printable(name) + "' is not allowed (" +
-         kAllowedGlobals + ")" + refusal_hint(module, name));
-  }
-  PickleValue* global = make(Kind::kGlobal);
+  const std::optional<PickleGlobal> what = classify_pickle_global(module, name);
+  if (!what) fail(refused_global_message(module, name));
+  PickleValue* global = make(*what == PickleGlobal::kClass ? Kind::kClass : Kind::kGlobal);
   global->module = module;
   global->text = name;
+  global->integer = static_cast<int64_t>(*what);
   push(global);
 }
 
@@ -259,126 +241,127 @@ void PickleMachine::set_item(PickleValue* dict, PickleValue* key, PickleValue* v
 }
 
 PickleValue* PickleMachine::rebuild_tensor(const PickleValue& args) {
-  if (args.items.size() != 6 && args.items.size() != 7) {
-    fail("_rebuild_tensor_v2 takes 6 or 7 arguments, got " + std::to_string(args.items.size()));
-  }
-  const PickleValue& storage = *args.items[0];
-  const PickleValue& offset = *args.items[1];
-  const PickleValue& size = *args.items[2];
-  const PickleValue& stride = *args.items[3];
-  const PickleValue& requires_grad = *args.items[4];
-  const PickleValue& hooks = *args.items[5];
-  if (storage.kind != Kind::kStorage) {
-    fail(std::string("_rebuild_tensor_v2 argument 1 is a ") + pickle_kind_name(storage.kind) +
-         ", not a storage");
-  }
-  if (offset.kind != Kind::kInt) fail("_rebuild_tensor_v2 storage_offset is not an int");
-  auto int_tuple = [&](const PickleValue& v, const char* what) {
-    if (v.kind != Kind::kTuple) fail(std::string("_rebuild_tensor_v2 ") + what + " is not a tuple");
-    std::vector<int64_t> out;
-    for (const PickleValue* item : v.items) {
-      if (item->kind != Kind::kInt) {
-        fail(std::string("_rebuild_tensor_v2 ") + what + " holds a non-int");
-      }
-      out.push_back(item->integer);
-    }
-    return out;
-  };
   auto tensor = std::make_unique<TensorRef>();
-  tensor->storage = &storage;
-  tensor->storage_offset = offset.integer;
-  tensor->size = int_tuple(size, "size");
-  tensor->stride = int_tuple(stride, "stride");
+  const std::string error = read_tensor_args(args, tensor.get());
+  if (!error.empty()) fail(error);
   tensor->pickle_offset = op_offset_;
-  if (tensor->size.size() != tensor->stride.size()) {
-    fail("_rebuild_tensor_v2 size has " + std::to_string(tensor->size.size()) +
-         " dimensions but stride has " + std::to_string(tensor->stride.size()));
-  }
-  if (requires_grad.kind != Kind::kBool) fail("_rebuild_tensor_v2 requires_grad is not a bool");
-  if (!hooks.is_dict()) fail("_rebuild_tensor_v2 backward_hooks is not an OrderedDict");
-  if (args.items.size() == 7) {
-    const PickleValue& metadata = *args.items[6];
-    const bool empty =
-        metadata.kind == Kind::kNone || (metadata.is_dict() && metadata.dict->entries.empty());
-    if (!empty) {
-      fail(
-          "_rebuild_tensor_v2 tensor metadata (conjugate/negative bits) is not supported; call "
-          "resolve_conj()/resolve_neg() before saving");
-    }
-  }
   PickleValue* value = make(Kind::kTensor);
   value->tensor = std::move(tensor);
   return value;
 }
 
+PickleValue* PickleMachine::make_object(const PickleValue* cls) {
+  PickleValue* object = make(Kind::kObject);
+  object->object_class = cls;
+  return object;
+}
+
 void PickleMachine::op_reduce(const char* op) {
   PickleValue* args = pop(op);
   PickleValue* callable = pop(op);
+  if (args->kind != Kind::kTuple) fail(std::string(op) + " arguments are not a tuple");
+  if (callable->kind == Kind::kClass) {
+    // NEWOBJ is cls.__new__(cls): an empty instance, filled by BUILD. Calling a class would run
+    // its __init__ (or a factory under a class-like name): refused.
+    if (std::string(op) == "NEWOBJ" && args->items.empty()) return push(make_object(callable));
+    fail(std::string(op) + " calls class '" + printable(pickle_class_name(*callable)) +
+         "' with arguments; only objects built by NEWOBJ and BUILD (torch.nn.Module) are read");
+  }
   if (callable->kind != Kind::kGlobal) {
     fail(std::string(op) + " calls a " + pickle_kind_name(callable->kind) + ", not a callable");
   }
-  if (args->kind != Kind::kTuple) fail(std::string(op) + " arguments are not a tuple");
   const std::string& name = callable->text;
-  if (name == "OrderedDict") {
-    if (!args->items.empty()) fail("OrderedDict() with arguments is not supported");
-    push(make(Kind::kOrderedDict));
-  } else if (name == "_rebuild_tensor_v2") {
-    push(rebuild_tensor(*args));
-  } else if (name == "_rebuild_parameter" || name == "_rebuild_parameter_with_state") {
-    // A Parameter is its tensor here; requires_grad and hooks do not matter for export.
-    const size_t expected = name == "_rebuild_parameter" ? 3 : 4;
-    if (args->items.size() != expected) {
-      fail(name + " takes " + std::to_string(expected) + " arguments, got " +
-           std::to_string(args->items.size()));
+  switch (static_cast<PickleGlobal>(callable->integer)) {
+    case PickleGlobal::kOrderedDict:
+      if (!args->items.empty()) fail("OrderedDict() with arguments is not supported");
+      return push(make(Kind::kOrderedDict));
+    case PickleGlobal::kRebuildTensor:
+      return push(rebuild_tensor(*args));
+    case PickleGlobal::kSet: {  // set() or set([items]): kept as a list
+      PickleValue* list = make(Kind::kList);
+      if (args->items.size() > 1 ||
+          (args->items.size() == 1 && args->items[0]->kind != Kind::kList))
+        fail("set() takes one list here");
+      if (!args->items.empty()) list->items = args->items[0]->items;
+      return push(list);
     }
-    // Tensors are never mutated (BUILD/SETITEM/APPEND refuse them), so sharing the node is safe.
-    PickleValue* tensor = const_cast<PickleValue*>(args->items[0]);
-    if (tensor->kind != Kind::kTensor)
-      fail(name + " wraps a " + std::string(pickle_kind_name(tensor->kind)) + ", not a tensor");
-    if (expected == 4) {
-      const PickleValue& state = *args->items[3];
-      const bool empty =
-          state.kind == Kind::kNone || (state.is_dict() && state.dict->entries.empty());
-      if (!empty) fail("_rebuild_parameter_with_state with Python attributes is not supported");
+    case PickleGlobal::kReconstructor:  // copyreg._reconstructor(cls, object, None)
+      if (args->items.size() != 3 || args->items[0]->kind != Kind::kClass ||
+          args->items[1]->kind != Kind::kGlobal ||
+          static_cast<PickleGlobal>(args->items[1]->integer) != PickleGlobal::kObjectBase ||
+          args->items[2]->kind != Kind::kNone)
+        fail("copyreg _reconstructor is read only as (class, object, None)");
+      return push(make_object(args->items[0]));
+    case PickleGlobal::kRebuildParameter:
+    case PickleGlobal::kRebuildParameterState: {
+      // A Parameter is its tensor here; requires_grad and hooks do not matter for export.
+      const size_t expected = name == "_rebuild_parameter" ? 3 : 4;
+      if (args->items.size() != expected) {
+        fail(name + " takes " + std::to_string(expected) + " arguments, got " +
+             std::to_string(args->items.size()));
+      }
+      // Tensors are never mutated (BUILD/SETITEM/APPEND refuse them), so sharing the node is safe.
+      PickleValue* tensor = const_cast<PickleValue*>(args->items[0]);
+      if (tensor->kind != Kind::kTensor)
+        fail(name + " wraps a " + std::string(pickle_kind_name(tensor->kind)) + ", not a tensor");
+      if (expected == 4) {
+        const PickleValue& state = *args->items[3];
+        const bool empty =
+            state.kind == Kind::kNone || (state.is_dict() && state.dict->entries.empty());
+        if (!empty) fail("_rebuild_parameter_with_state with Python attributes is not supported");
+      }
+      return push(tensor);
     }
-    push(tensor);
-  } else {
-    fail("torch " + printable(name) + " may only appear inside a storage persistent id");
+    case PickleGlobal::kObjectBase:
+      fail("builtins object may only appear inside copyreg _reconstructor");
+    case PickleGlobal::kStorageClass:
+    case PickleGlobal::kClass:
+      break;
   }
+  fail("torch " + printable(name) + " may only appear inside a storage persistent id");
+}
+
+void PickleMachine::op_build() {
+  PickleValue* state = pop("BUILD");
+  PickleValue* target = top("BUILD");
+  if (target->kind == Kind::kObject) {
+    if (target->object_state != nullptr)
+      fail("BUILD twice on one '" + printable(pickle_class_name(*target)) + "' object");
+    if (!state->is_dict())
+      fail("BUILD of a '" + printable(pickle_class_name(*target)) + "' object with a " +
+           pickle_kind_name(state->kind) + " state is not supported (expected its __dict__)");
+    target->object_state = state;
+    return;
+  }
+  if (!target->is_dict()) {
+    fail(std::string("BUILD on a ") + pickle_kind_name(target->kind) + " is not supported");
+  }
+  target->dict->state = state;  // an OrderedDict's _metadata: kept and ignored
+}
+
+// INT (protocol 0/1): a decimal line; "01" and "00" are True and False.
+void PickleMachine::op_int() {
+  const std::string line = read_line("INT");
+  if (line == "01" || line == "00") {
+    PickleValue* b = make(Kind::kBool);
+    b->boolean = line == "01";
+    return push(b);
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(line.c_str(), &end, 10);
+  if (line.empty() || *end != '\0' || errno == ERANGE)
+    fail("INT '" + printable(line) + "' is not an int64");
+  push(make_int(v));
 }
 
 void PickleMachine::op_persistent_id() {
   const PickleValue* pid = pop("BINPERSID");
-  if (pid->kind != Kind::kTuple || pid->items.empty() || pid->items[0]->kind != Kind::kString ||
-      pid->items[0]->text != "storage") {
-    fail("persistent id is not a ('storage', ...) tuple");
-  }
-  if (pid->items.size() == 6) {
-    fail("persistent id has 6 fields (legacy pre-1.6 format); re-save with torch>=1.6 torch.save");
-  }
-  if (pid->items.size() != 5) {
-    fail("storage persistent id has " + std::to_string(pid->items.size()) +
-         " fields, expected 5 ('storage', class, key, location, numel)");
-  }
-  const PickleValue& cls = *pid->items[1];
-  const PickleValue& key = *pid->items[2];
-  const PickleValue& location = *pid->items[3];
-  const PickleValue& numel = *pid->items[4];
-  if (cls.kind != Kind::kGlobal || cls.module != "torch" || !storage_class_type(cls.text)) {
-    fail("storage persistent id does not name a torch <Type>Storage class");
-  }
-  if (key.kind != Kind::kString) fail("storage key is not a str");
-  if (location.kind != Kind::kString) fail("storage location is not a str");
-  if (numel.kind != Kind::kInt || numel.integer < 0) {
-    fail("storage numel is not a non-negative int");
-  }
+  auto storage = std::make_unique<StorageRef>();
+  const std::string error = read_storage_id(*pid, storage.get());
+  if (!error.empty()) fail(error);
   PickleValue* value = make(Kind::kStorage);
-  value->storage = std::make_unique<StorageRef>();
-  value->storage->type = *storage_class_type(cls.text);
-  value->storage->class_name = cls.text;
-  value->storage->key = key.text;
-  value->storage->location = location.text;
-  value->storage->numel = numel.integer;
+  value->storage = std::move(storage);
   push(value);
 }
 
@@ -442,6 +425,7 @@ PickleTree PickleMachine::run() {
         push(make(Kind::kDict));
         break;
       case ']':
+      case 0x8f:  // EMPTY_SET (protocol 4): a set is kept as a list
         push(make(Kind::kList));
         break;
       case 't':
@@ -525,15 +509,12 @@ PickleTree PickleMachine::run() {
       case 0x81:
         op_reduce("NEWOBJ");
         break;
-      case 'b': {  // BUILD: a dict's state (OrderedDict._metadata) is kept and ignored
-        PickleValue* state = pop("BUILD");
-        PickleValue* target = top("BUILD");
-        if (!target->is_dict()) {
-          fail(std::string("BUILD on a ") + pickle_kind_name(target->kind) + " is not supported");
-        }
-        target->dict->state = state;
+      case 'b':
+        op_build();
         break;
-      }
+      case 'I':
+        op_int();
+        break;
       case 's': {  // SETITEM
         PickleValue* value = pop("SETITEM");
         PickleValue* key = pop("SETITEM");
@@ -554,6 +535,7 @@ PickleTree PickleMachine::run() {
         list->items.push_back(value);
         break;
       }
+      case 0x90:   // ADDITEMS (to a set)
       case 'e': {  // APPENDS
         const std::vector<PickleValue*> items = pop_to_mark("APPENDS");
         PickleValue* list = top("APPENDS");

@@ -1,8 +1,10 @@
 // A small restricted unpickler for torch.save's data.pkl. Hand-written: no C++ library reads
-// pickles without executing them. It never calls anything; the few callables a state dict needs
-// (docs/checkpoint-formats.md section 4) are recognised by name and turned into inert values, every
-// other GLOBAL is refused. Input is untrusted: every read is bounds-checked and the value, stack,
-// mark and memo counts are capped, so hostile bytes give a ToolError, never a crash or a hang.
+// pickles without executing them. It never calls or imports anything; the few callables a state
+// dict needs (docs/checkpoint-formats.md section 4) are recognised by name and turned into inert
+// values, a whole module's classes stay names with their instances' __dict__ beside them
+// (pickle_globals.h), every other GLOBAL is refused. Input is untrusted: every read is
+// bounds-checked and the value, stack, mark and memo counts are capped, so hostile bytes give a
+// ToolError, never a crash or a hang.
 #pragma once
 
 #include <cstddef>
@@ -53,6 +55,8 @@ struct PickleValue {
     kGlobal,   // a whitelisted callable or storage class, not yet called
     kStorage,  // from BINPERSID
     kTensor,   // from _rebuild_tensor_v2 (and _rebuild_parameter, unwrapped)
+    kClass,    // a class name (GLOBAL of a module class); never called
+    kObject,   // an instance of a kClass (NEWOBJ or copyreg._reconstructor), with its BUILD state
   };
   struct DictData {
     std::vector<std::pair<const PickleValue*, const PickleValue*>> entries;  // insertion order
@@ -64,18 +68,23 @@ struct PickleValue {
   bool boolean = false;
   int64_t integer = 0;
   double real = 0.0;
-  std::string text;    // kString; kGlobal: the name ("OrderedDict", "FloatStorage", ...)
-  std::string module;  // kGlobal: "collections", "torch", "torch._utils"
-  std::vector<const PickleValue*> items;  // kTuple, kList
-  std::unique_ptr<DictData> dict;         // kDict, kOrderedDict
-  std::unique_ptr<StorageRef> storage;    // kStorage
-  std::unique_ptr<TensorRef> tensor;      // kTensor
+  std::string text;    // kString; kGlobal, kClass: the name ("OrderedDict", "Linear", ...)
+  std::string module;  // kGlobal, kClass: "collections", "torch._utils", "torch.nn.modules.linear"
+  std::vector<const PickleValue*> items;      // kTuple, kList
+  std::unique_ptr<DictData> dict;             // kDict, kOrderedDict
+  std::unique_ptr<StorageRef> storage;        // kStorage
+  std::unique_ptr<TensorRef> tensor;          // kTensor
+  const PickleValue* object_class = nullptr;  // kObject: its kClass
+  const PickleValue* object_state = nullptr;  // kObject: the BUILD argument (its __dict__), or null
 
   bool is_dict() const { return kind == Kind::kDict || kind == Kind::kOrderedDict; }
 };
 
 // "dict", "OrderedDict", "tensor", ... for messages.
 const char* pickle_kind_name(PickleValue::Kind kind);
+
+// "torch.nn.modules.linear Linear" for a kClass, or a kObject's class; "" otherwise.
+std::string pickle_class_name(const PickleValue& value);
 
 // The unpickled value and the arena that owns every node (pickles may share and even cycle
 // values, so nodes point at each other without owning).

@@ -1,11 +1,14 @@
 #include "tools/export/checkpoint/torch_checkpoint.h"
 
+#include <algorithm>
 #include <map>
 
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/element_type.h"
+#include "tools/export/checkpoint/module_state_dict.h"
 #include "tools/export/checkpoint/pickle_machine.h"
 #include "tools/export/checkpoint/printable_text.h"
+#include "tools/export/checkpoint/state_dict_entry.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 #include "tools/export/checkpoint/zip_archive.h"
 
@@ -167,7 +170,93 @@ class TensorBuilder {
 
 }  // namespace
 
-TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& display_name) {
+namespace {
+
+// Names and shapes of a state dict, for StateDictChoice::recognised.
+TensorMap names_and_shapes(const std::vector<std::pair<std::string, const TensorRef*>>& refs) {
+  TensorMap out;
+  for (const auto& [key, ref] : refs) out[key].shape = ref->size;
+  return out;
+}
+
+struct Entry {
+  std::vector<std::pair<std::string, const TensorRef*>> tensors;
+  ModuleTree modules;
+  std::string what;  // "state dict" or "module <class>"
+};
+
+Entry open_entry(const PickleValue& value, const std::string& where) {
+  Entry e;
+  if (is_module_object(value)) {
+    ModuleStateDict walked = walk_module(value, where);
+    e.tensors = std::move(walked.tensors);
+    e.modules = std::move(walked.modules);
+    e.what = "whole module (" + pickle_class_name(value) + ")";
+    return e;
+  }
+  for (const auto& [key, v] : value.dict->entries) {
+    if (key->kind != Kind::kString) {
+      throw ToolError(where + ": state dict key of type " + pickle_kind_name(key->kind) +
+                      " (keys must be parameter names)");
+    }
+    if (v->kind != Kind::kTensor) {
+      throw ToolError(where + ": state dict entry '" + printable(key->text) + "' has type " +
+                      pickle_kind_name(v->kind) + ", not tensor");
+    }
+    e.tensors.emplace_back(key->text, v->tensor.get());
+  }
+  e.what = "state dict";
+  return e;
+}
+
+std::string list_entries(const std::vector<StateDictEntry>& entries) {
+  std::string out;
+  for (const auto& e : entries) out += (out.empty() ? "'" : ", '") + printable(e.path) + "'";
+  return out;
+}
+
+// The wrapper entry to read: --key, else the one the detection recognises.
+const StateDictEntry& choose_entry(const std::vector<StateDictEntry>& entries,
+                                   const PickleValue& root, const StateDictChoice& choice,
+                                   const std::string& where) {
+  const std::string holds = "; the file holds " + describe_wrapper(root) +
+                            (entries.empty() ? "" : ", state dicts " + list_entries(entries));
+  if (!choice.key.empty()) {
+    std::vector<const StateDictEntry*> under;
+    for (const auto& e : entries) {
+      if (e.path == choice.key) return e;
+      if (e.path.compare(0, choice.key.size() + 1, choice.key + "/") == 0) under.push_back(&e);
+    }
+    if (under.size() == 1) return *under.front();
+    throw ToolError(where + ": --key " + printable(choice.key) +
+                    (under.empty() ? " names no state dict or module"
+                                   : " holds several state dicts; name one with its full path") +
+                    holds);
+  }
+  if (entries.empty())
+    throw ToolError(where + ": holds no state dict (a dict of tensors) and no module" + holds);
+  std::vector<const StateDictEntry*> accepted;
+  for (const auto& e : entries) {
+    if (!choice.recognised ||
+        choice.recognised(e.path, names_and_shapes(open_entry(*e.value, where).tensors)))
+      accepted.push_back(&e);
+  }
+  if (accepted.size() == 1) return *accepted.front();
+  if (accepted.empty())
+    throw ToolError(where + ": none of the state dicts " + list_entries(entries) +
+                    " holds a policy layout the exporter knows; choose one with --key NAME to "
+                    "see why");
+  std::string names;
+  for (const StateDictEntry* e : accepted) names += (names.empty() ? "'" : ", '") + e->path + "'";
+  throw ToolError(where + ": several state dicts hold a policy: " + names +
+                  "; choose one with --key NAME");
+}
+
+}  // namespace
+
+TorchCheckpoint read_torch_checkpoint(const std::vector<uint8_t>& bytes,
+                                      const std::string& display_name,
+                                      const StateDictChoice& choice) {
   const ZipArchive zip(bytes, display_name);
   bool torchscript = zip.has_record("constants.pkl");
   for (const std::string& record : zip.record_names()) {
@@ -188,31 +277,43 @@ TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& d
   const PickleTree tree = unpickle(pickle.data(), pickle.size(), display_name + ": data.pkl");
   const PickleValue& root = tree.root();
 
-  if (!root.is_dict()) {
+  TorchCheckpoint out;
+  Entry entry;
+  const bool plain_dict =
+      root.is_dict() &&
+      std::all_of(root.dict->entries.begin(), root.dict->entries.end(),
+                  [](const auto& kv) { return kv.second->kind == Kind::kTensor; });
+  if (plain_dict || root.kind == Kind::kObject) {
+    if (!choice.key.empty())
+      throw ToolError(display_name + ": --key " + printable(choice.key) +
+                      " names an entry of a "
+                      "wrapper dict, but the file holds " +
+                      (plain_dict ? "a plain state dict" : "a whole module") + "; leave --key out");
+    entry = open_entry(root, display_name);
+    if (!plain_dict)
+      out.note =
+          "read the " + entry.what + ": the keys of its state_dict(), and its module classes";
+  } else if (root.is_dict()) {
+    const std::vector<StateDictEntry> entries = find_state_dicts(root);
+    const StateDictEntry& chosen = choose_entry(entries, root, choice, display_name);
+    entry = open_entry(*chosen.value, display_name + ": '" + chosen.path + "'");
+    out.entry = chosen.path;
+    out.note = "took the " + entry.what + " under key '" + chosen.path + "' (" +
+               (choice.key.empty() ? "the one with a policy layout" : "--key") +
+               "); the rest of the file is ignored: " + describe_wrapper(root);
+  } else {
     throw ToolError(display_name + ": data.pkl top level has type " + pickle_kind_name(root.kind) +
-                    ", expected a state dict (a dict of tensors): save model.state_dict()");
+                    ", expected a state dict (a dict of tensors), a dict holding one, or a "
+                    "whole module: save model.state_dict()");
   }
-  TensorMap tensors;
   TensorBuilder builder(zip);
-  for (const auto& [key, value] : root.dict->entries) {
-    if (key->kind != Kind::kString) {
-      throw ToolError(display_name + ": state dict key of type " + pickle_kind_name(key->kind) +
-                      " (keys must be parameter names)");
-    }
-    if (value->kind != Kind::kTensor) {
-      std::string hint;
-      if (value->is_dict()) {
-        hint =
-            "; a nested dict is not read; save the state dict itself, e.g. "
-            "torch.save(checkpoint['" +
-            printable(key->text) + "'], path)";
-      }
-      throw ToolError(display_name + ": state dict entry '" + printable(key->text) + "' has type " +
-                      pickle_kind_name(value->kind) + ", not tensor" + hint);
-    }
-    tensors.emplace(key->text, builder.build(key->text, *value->tensor));
-  }
-  return tensors;
+  for (const auto& [key, ref] : entry.tensors) out.tensors.emplace(key, builder.build(key, *ref));
+  out.modules = std::move(entry.modules);
+  return out;
+}
+
+TensorMap read_torch_zip(const std::vector<uint8_t>& bytes, const std::string& display_name) {
+  return read_torch_checkpoint(bytes, display_name).tensors;
 }
 
 }  // namespace flipnet::tools
