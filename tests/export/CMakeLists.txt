@@ -24,6 +24,7 @@ add_executable(test_export
   test_sequential_gaps_and_unsupported_layers.cc
   test_spectral_kernel_matches_full_transforms.cc
   test_spectral_norm_fold_matches_hand_computation.cc
+  test_stochastic_heads_export_their_mean.cc
   test_whole_modules_and_wrapped_checkpoints_export.cc
 )
 target_link_libraries(test_export PRIVATE flipnet_export_test_models Catch2::Catch2)
@@ -129,6 +130,11 @@ export_cli("export_a_whole_module" EXPECT "note: read the whole module \\(torch.
   ARGS ${torch_fixtures}/dropout_mlp_module.pt -o module.flip --force FIXTURE cli_module_blob)
 export_cli("inspect_shows_the_entry_read" EXPECT "0: 3 -> 8  relu.*source_entry=whole module \\(torch.nn.modules.container Sequential\\)"
   ARGS --inspect module.flip NEEDS cli_module_blob)
+export_cli("export_a_gops_stochastic_policy"
+  EXPECT "note: stochastic head: exported the mean: the first 2 of the 4 outputs of 'policy.policy.4'.*TanhGaussDistribution.mode\\(\\)\\)\nflipnet-export: wrote dsac.flip: mlp"
+  ARGS ${torch_fixtures}/gops_dsac_mlp_shared -o dsac.flip --force)
+export_cli_error("gauss_distribution_without_output_map" EXPECT "GaussDistribution.mode\\(\\) clamps the mean.*--output-map none"
+  ARGS ${torch_fixtures}/gops_sac_mlp_separated -o x.flip)
 export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
 

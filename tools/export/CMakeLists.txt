@@ -30,6 +30,7 @@ add_library(flipnet_export STATIC
   runtime_check.cc
   self_test.cc
   sequential_modules.cc
+  stochastic_head.cc
   spectral_kernel.cc
   spectral_norm.cc
   tensor_access.cc

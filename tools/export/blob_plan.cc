@@ -166,6 +166,7 @@ std::string blob_metadata(const ModelSpec& s) {
   line("source_prefix", s.source.prefix);
   if (!s.source.iteration_file.empty()) line("source_iteration_file", s.source.iteration_file);
   if (!s.source.entry.empty()) line("source_entry", s.source.entry);
+  if (!s.source.stochastic_head.empty()) line("source_stochastic_head", s.source.stochastic_head);
   line("created_by_flags", s.source.flags);
   return m;
 }

@@ -77,6 +77,10 @@ blob::WindowPad parse_window_pad_flag(const std::string& v) {
 blob::OutputMap parse_output_map_flag(const std::string& v) {
   return parse_choice(v, kMaps, "--output-map");
 }
+bool parse_stochastic_head_flag(const std::string& v) {
+  constexpr Choice<bool> kHeads[] = {{"mean", true}};
+  return parse_choice(v, kHeads, "--stochastic-head");
+}
 const char* arch_flag_name(ArchFlag a) {
   return choice_name(a, kArchs);
 }
@@ -183,6 +187,8 @@ void check_flags_for_arch(const ExportOptions& o, ArchFlag arch, const std::stri
     if (flag != nullptr)
       throw ToolError(std::string(flag) + " applies only to LipsNet, but the model is " + where);
   }
+  if (o.stochastic_head_mean && arch != ArchFlag::kMlp && arch != ArchFlag::kMlpSn)
+    throw ToolError("--stochastic-head applies only to MLP policies, but the model is " + where);
 }
 
 std::string describe_flags(const ExportOptions& o) {
@@ -211,6 +217,7 @@ std::string describe_flags(const ExportOptions& o) {
   if (o.output_map) add("--output-map", output_map_flag_name(*o.output_map));
   if (o.action_low) add("--action-low", join(*o.action_low));
   if (o.action_high) add("--action-high", join(*o.action_high));
+  if (o.stochastic_head_mean) add("--stochastic-head", "mean");
   // Appended only with a binding, so blobs without one keep their exact bytes.
   const std::string can = describe_can_flags(o.can);
   return s.tellp() > 0 ? s.str() + can : (can.empty() ? "" : can.substr(1));

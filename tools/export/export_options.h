@@ -38,7 +38,8 @@ struct ExportOptions {
   std::optional<std::vector<double>> action_low;
   std::optional<std::vector<double>> action_high;
   std::optional<uint32_t> obs_len;
-  CanBindingFlags can;  // --dbc, --obs, --act, --e2e, --rx-timeout-ms (can_binding.h)
+  bool stochastic_head_mean = false;  // --stochastic-head mean: keep the mean half of a plain MLP
+  CanBindingFlags can;                // --dbc, --obs, --act, --e2e, --rx-timeout-ms (can_binding.h)
 };
 
 // Flag values as the command line spells them; each throws ToolError naming the flag.
@@ -51,6 +52,7 @@ blob::OutputMap parse_output_map_flag(const std::string& value);
 // "a,b,c": finite numbers, at least one.
 std::vector<double> parse_number_list(const std::string& value, const std::string& flag);
 double parse_number(const std::string& value, const std::string& flag);
+bool parse_stochastic_head_flag(const std::string& value);  // "mean" -> true
 uint32_t parse_count(const std::string& value, const std::string& flag);
 
 const char* arch_flag_name(ArchFlag arch);

@@ -24,6 +24,8 @@ ExportResult export_from_source(const CheckpointSource& source, const ExportOpti
   ExportResult result;
   result.notes = source.notes;
   result.spec = build_model_spec(source, options, &result.warnings);
+  if (!result.spec.source.stochastic_head.empty())
+    result.notes.push_back("stochastic head: exported " + result.spec.source.stochastic_head);
   const SelfTestVector self_test = make_self_test(result.spec);
   BlobPlan plan = plan_blob(result.spec, self_test);
   if (!options.can.dbc.empty()) {

@@ -38,7 +38,9 @@ std::optional<blob::Activation> gops_activation(const std::string& name, const c
 }
 
 void check_gops_layout(const GopsConfig& c, const KeyLayout& layout) {
-  const bool mlp = layout.kind == LayoutKind::kGopsMlp || layout.kind == LayoutKind::kMlp;
+  const bool stochastic = layout.kind == LayoutKind::kStochastic;
+  const bool mlp =
+      layout.kind == LayoutKind::kGopsMlp || layout.kind == LayoutKind::kMlp || stochastic;
   const bool lips = layout.kind == LayoutKind::kGopsLipsNet;
   if ((c.policy_func_type == "MLP" && !mlp) || (c.policy_func_type == "LipsNet" && !lips) ||
       (!mlp && !lips))
@@ -47,13 +49,21 @@ void check_gops_layout(const GopsConfig& c, const KeyLayout& layout) {
   if (c.policy_func_type != "MLP" && c.policy_func_type != "LipsNet")
     throw ToolError("config.json policy_func_type '" + c.policy_func_type +
                     "' is not supported (MLP or LipsNet)");
+  if (c.policy_func_name == "StochaPolicy" || stochastic) {
+    const std::string std_type = c.std_type.empty() ? "mlp_shared" : c.std_type;  // GOPS default
+    if (c.policy_func_name != "StochaPolicy" || !stochastic || std_type != layout.head)
+      throw ToolError("config.json says policy_func_name '" + c.policy_func_name + "'" +
+                      (c.policy_func_name == "StochaPolicy" ? " with std_type " + std_type : "") +
+                      " but the checkpoint keys are a " + describe_layout(layout));
+    return;
+  }
   const bool ok =
       c.policy_func_name == "DetermPolicy" || (mlp && c.policy_func_name == "FiniteHorizonPolicy");
   if (!ok)
     throw ToolError("config.json policy_func_name '" + c.policy_func_name + "' (" +
                     c.policy_func_type +
-                    ") is not supported: the runtime runs DetermPolicy (and MLP "
-                    "FiniteHorizonPolicy)");
+                    ") is not supported: the runtime runs DetermPolicy, StochaPolicy's mean (and "
+                    "MLP FiniteHorizonPolicy)");
 }
 
 void apply_gops_shapes(const GopsConfig& c, ModelSpec* spec) {

@@ -69,25 +69,47 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
   std::vector<KeyLayout> out;
   const std::set<std::string> chains = chain_prefixes(t);
   for (const std::string& p : chains) {
-    KeyLayout mlp{LayoutKind::kMlp, p, {}, false};
+    KeyLayout mlp{LayoutKind::kMlp, p, {}, false, ""};
     add_chain(t, p, &mlp);
     out.push_back(mlp);
     if (ends_with(p, "pi.")) {
-      KeyLayout gops{LayoutKind::kGopsMlp, p.substr(0, p.size() - 3), {}, false};
+      KeyLayout gops{LayoutKind::kGopsMlp, p.substr(0, p.size() - 3), {}, false, ""};
       add_chain(t, p, &gops);
       add_limits(t, gops.prefix, &gops);
       out.push_back(gops);
     }
+    if (ends_with(p, "mean.")) {  // a Gaussian head: mean chain + log-std chain or parameter
+      const std::string q = p.substr(0, p.size() - 5);
+      const bool separated = chains.count(q + "log_std.") != 0;
+      if (separated || has_key(t, q + "log_std")) {
+        KeyLayout gauss{
+            LayoutKind::kStochastic, q, {}, false, separated ? "mlp_separated" : "parameter"};
+        add_chain(t, p, &gauss);
+        if (separated) add_chain(t, q + "log_std.", &gauss);
+        if (!separated) gauss.keys.insert(q + "log_std");
+        add_limits(t, q, &gauss);
+        out.push_back(gauss);
+      }
+    }
+    if (ends_with(p, "policy.")) {  // GOPS StochaPolicy mlp_shared: its limits tell it
+      const std::string q = p.substr(0, p.size() - 7);
+      if (has_key(t, q + "act_high_lim") || has_key(t, q + "act_low_lim")) {
+        KeyLayout gauss{LayoutKind::kStochastic, q, {}, false, "mlp_shared"};
+        add_chain(t, p, &gauss);
+        add_limits(t, q, &gauss);
+        out.push_back(gauss);
+      }
+    }
     if (ends_with(p, "mlp.")) {
       const std::string q = p.substr(0, p.size() - 4);
       if (has_key(t, q + "filter_kernel")) {
-        KeyLayout flip{LayoutKind::kFlipNet, q, {q + "filter_kernel"}, false};
+        KeyLayout flip{LayoutKind::kFlipNet, q, {q + "filter_kernel"}, false, ""};
         add_chain(t, p, &flip);
         add_keys_with_prefix(t, q + "norm_layer.", &flip.keys);
         out.push_back(flip);
       }
       if (ends_with(q, "pi.") && (has_key(t, q + "K.K") || chains.count(q + "K.K.") != 0)) {
-        KeyLayout lips{LayoutKind::kGopsLipsNet, q.substr(0, q.size() - 3), {}, false};
+        KeyLayout lips{LayoutKind::kGopsLipsNet, q.substr(0, q.size() - 3), {}, false, ""};
         add_chain(t, p, &lips);
         if (has_key(t, q + "K.K")) lips.keys.insert(q + "K.K");
         add_chain(t, q + "K.K.", &lips);
@@ -98,7 +120,7 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
     if (ends_with(p, "f_net.")) {
       const std::string q = p.substr(0, p.size() - 6);
       if (has_key(t, q + "k_net.k") || chains.count(q + "k_net.k.") != 0) {
-        KeyLayout lips{LayoutKind::kLipsNet, q, {}, false};
+        KeyLayout lips{LayoutKind::kLipsNet, q, {}, false, ""};
         add_chain(t, p, &lips);
         if (has_key(t, q + "k_net.k")) lips.keys.insert(q + "k_net.k");
         add_chain(t, q + "k_net.k.", &lips);
@@ -147,6 +169,8 @@ const char* layout_kind_name(LayoutKind kind) {
       return "GOPS LipsNet (pi.mlp.{2j}, pi.K.K)";
     case LayoutKind::kGopsMlp:
       return "GOPS DetermPolicy MLP (pi.{2j})";
+    case LayoutKind::kStochastic:
+      return "Gaussian policy (GOPS StochaPolicy: mean, log_std)";
     case LayoutKind::kMlp:
       return "MLP ({2j})";
   }
@@ -161,6 +185,7 @@ ArchFlag layout_arch(const KeyLayout& l) {
     case LayoutKind::kGopsLipsNet:
       return ArchFlag::kLipsNet;
     case LayoutKind::kGopsMlp:
+    case LayoutKind::kStochastic:
     case LayoutKind::kMlp:
       return l.spectral_norm ? ArchFlag::kMlpSn : ArchFlag::kMlp;
   }
@@ -168,7 +193,7 @@ ArchFlag layout_arch(const KeyLayout& l) {
 }
 
 std::string describe_layout(const KeyLayout& l) {
-  return std::string(layout_kind_name(l.kind)) +
+  return std::string(layout_kind_name(l.kind)) + (l.head.empty() ? "" : " " + l.head) +
          (l.spectral_norm ? ", spectrally normalized" : "") + " at prefix '" + l.prefix + "'";
 }
 

@@ -3,6 +3,8 @@
 //   LipsNet (public)  P.f_net.{2j}.* + P.k_net.k (global) or P.k_net.k.{2j}.* (local)
 //   LipsNet (GOPS)    P.pi.mlp.{2j}.* + P.pi.K.K or P.pi.K.K.{2j}.* [+ P.act_high_lim/act_low_lim]
 //   MLP (GOPS)        P.pi.{2j}.* [+ P.act_high_lim/act_low_lim]   (DetermPolicy)
+//   Gaussian policy   P.mean.{2j}.* + P.log_std.{2j}.* or P.log_std, or P.policy.{2j}.* with
+//                     P.act_high_lim/act_low_lim (GOPS StochaPolicy; the mean is exported)
 //   MLP               P.{2j}.*
 // (any Linear may be spectrally normalized: weight_orig/weight_u/weight_v). A layout that is part
 // of a bigger one (FlipNet's mlp.* as a plain MLP) is dropped; GOPS networks other than the
@@ -20,13 +22,17 @@
 
 namespace flipnet::tools {
 
-enum class LayoutKind { kFlipNet, kLipsNet, kGopsLipsNet, kGopsMlp, kMlp };
+enum class LayoutKind { kFlipNet, kLipsNet, kGopsLipsNet, kGopsMlp, kStochastic, kMlp };
 
 struct KeyLayout {
   LayoutKind kind = LayoutKind::kMlp;
   std::string prefix;
   std::set<std::string> keys;  // every key the layout uses
   bool spectral_norm = false;  // some Linear has weight_orig (or a parametrization)
+  // kStochastic (GOPS StochaPolicy's std_type): "mlp_shared" (P.policy.{2j}, 2 * action_dim
+  // outputs, mean first), "mlp_separated" (P.mean.{2j} + P.log_std.{2j}), "parameter"
+  // (P.mean.{2j} + the tensor P.log_std).
+  std::string head;
 };
 
 // All candidates after pruning and skipping (before --arch), in a fixed order.

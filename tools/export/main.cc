@@ -60,11 +60,11 @@ struct Cli {
 };
 
 const char* const kModelFlags[] = {
-    "--arch",      "--prefix",       "--activation",          "--output-activation",
-    "--fft",       "--norm",         "--window-order",        "--window-pad",
-    "--lips-eps",  "--k-activation", "--k-output-activation", "--obs-scale",
-    "--obs-shift", "--output-map",   "--action-low",          "--action-high",
-    "--obs-len"};
+    "--arch",      "--prefix",         "--activation",          "--output-activation",
+    "--fft",       "--norm",           "--window-order",        "--window-pad",
+    "--lips-eps",  "--k-activation",   "--k-output-activation", "--obs-scale",
+    "--obs-shift", "--output-map",     "--action-low",          "--action-high",
+    "--obs-len",   "--stochastic-head"};
 
 ft::ExportOptions to_options(const Cli& cli) {
   ft::ExportOptions o;
@@ -94,6 +94,8 @@ ft::ExportOptions to_options(const Cli& cli) {
   if (auto v = get("--action-low")) o.action_low = ft::parse_number_list(*v, "--action-low");
   if (auto v = get("--action-high")) o.action_high = ft::parse_number_list(*v, "--action-high");
   if (auto v = get("--obs-len")) o.obs_len = ft::parse_count(*v, "--obs-len");
+  if (auto v = get("--stochastic-head"))
+    o.stochastic_head_mean = ft::parse_stochastic_head_flag(*v);
   o.can.dbc = cli.dbc;
   if (!cli.obs.empty()) o.can.obs = ft::parse_signal_list(cli.obs, "--obs");
   if (!cli.act.empty()) o.can.act = ft::parse_signal_list(cli.act, "--act");
@@ -202,7 +204,9 @@ int main(int argc, char** argv) {
       "none|tanh|limits (default: see below)",
       "a,b,...: action lower limits for --output-map limits",
       "a,b,...: action upper limits for --output-map limits",
-      "FlipNet window length (needed for a 1-D kernel of more than one row)"};
+      "FlipNet window length (needed for a 1-D kernel of more than one row)",
+      "mean: export the first half of a plain MLP's outputs, the mean of a Gaussian head "
+      "(detected heads: always)"};
   static_assert(sizeof help / sizeof help[0] == sizeof kModelFlags / sizeof kModelFlags[0], "");
   for (size_t i = 0; i < sizeof kModelFlags / sizeof kModelFlags[0]; ++i) {
     const std::string flag = kModelFlags[i];

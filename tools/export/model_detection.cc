@@ -11,6 +11,7 @@
 #include "tools/export/key_layout.h"
 #include "tools/export/number_format.h"
 #include "tools/export/output_map.h"
+#include "tools/export/stochastic_head.h"
 #include "tools/export/tensor_access.h"
 
 namespace flipnet::tools {
@@ -190,19 +191,39 @@ void build_lipsnet(const Build& b, ModelSpec* spec) {
   spec->lips_eps = eps;
 }
 
+std::string mlp_chain_prefix(const KeyLayout& l) {
+  if (l.kind == LayoutKind::kGopsMlp) return l.prefix + "pi.";
+  if (l.kind == LayoutKind::kStochastic)
+    return l.prefix + (l.head == "mlp_shared" ? "policy." : "mean.");
+  return l.prefix;
+}
+
 void build_mlp(const Build& b, ModelSpec* spec) {
   spec->architecture = blob::Architecture::kMlp;
-  const DenseChain chain = read_chain(b, b.key(b.layout.kind == LayoutKind::kGopsMlp ? "pi." : ""));
+  const DenseChain chain = read_chain(b, mlp_chain_prefix(b.layout));
   spec->source_architecture = chain.spectral_norm ? blob::SourceArchitecture::kSpectralNormMlp
                                                   : blob::SourceArchitecture::kMlp;
   spec->policy = chain.layers;
-  const bool gops = b.layout.kind == LayoutKind::kGopsMlp;
+  const bool gops =
+      b.layout.kind == LayoutKind::kGopsMlp || b.layout.kind == LayoutKind::kStochastic;
   policy_activations(
       b, chain, spec, {},
       {Activation::kIdentity, gops ? "GOPS default ('linear')" : "nn.Identity (mlp() default)"},
       gops ? "GOPS has no default hidden activation and no config.json "
              "policy_hidden_activation was read"
            : "a plain MLP state dict stores no activation");
+  if (b.layout.kind == LayoutKind::kStochastic) {
+    spec->stochastic_distribution =
+        stochastic_distribution(b.gops, b.source.modules, b.layout.prefix);
+    spec->source.stochastic_head =
+        b.layout.head == "mlp_shared"
+            ? keep_mean_rows(&spec->policy, "GOPS StochaPolicy std_type mlp_shared")
+            : "the mean network '" + mlp_chain_prefix(b.layout) + "' (std_type " + b.layout.head +
+                  "; the log-std " + (b.layout.head == "parameter" ? "parameter" : "network") +
+                  " is dropped)";
+  } else if (b.o.stochastic_head_mean) {
+    spec->source.stochastic_head = keep_mean_rows(&spec->policy, "--stochastic-head mean");
+  }
 }
 
 void warn_unused_keys(const Build& b) {
@@ -280,6 +301,7 @@ ModelSpec build_model_spec(const CheckpointSource& source, const ExportOptions& 
       build_lipsnet(b, &spec);
       break;
     case LayoutKind::kGopsMlp:
+    case LayoutKind::kStochastic:
     case LayoutKind::kMlp:
       build_mlp(b, &spec);
       break;
@@ -298,6 +320,11 @@ ModelSpec build_model_spec(const CheckpointSource& source, const ExportOptions& 
   spec.source.layout = describe_layout(layout);
   spec.source.iteration_file = b.gops != nullptr ? b.gops->iteration_file : "";
   spec.source.entry = source.entry;
+  if (!spec.source.stochastic_head.empty() && spec.output_map != blob::OutputMap::kNone)
+    spec.source.stochastic_head +=
+        ", then output map " + std::string(output_map_flag_name(spec.output_map)) +
+        (spec.stochastic_distribution.empty() ? std::string()
+                                              : " (" + spec.stochastic_distribution + ".mode())");
   spec.source.flags = describe_flags(o);
   return spec;
 }

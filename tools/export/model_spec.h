@@ -27,14 +27,15 @@ struct DenseSpec {
 enum class NormSpec { kNone, kLayerNorm, kBatchNorm };
 
 struct SourceInfo {
-  std::string path;            // as given on the command line
-  std::string format;          // "torch-zip", "safetensors", "gops-run"
-  std::string sha256;          // of the checkpoint file
-  std::string prefix;          // key prefix of the policy, e.g. "policy."
-  std::string layout;          // what the keys looked like, e.g. "GOPS DetermPolicy (pi.{2j})"
-  std::string iteration_file;  // GOPS runs: the apprfunc file used
-  std::string entry;           // inside the file: "key 'model'", "whole module (...)", or ""
-  std::string flags;           // describe_flags()
+  std::string path;             // as given on the command line
+  std::string format;           // "torch-zip", "safetensors", "gops-run"
+  std::string sha256;           // of the checkpoint file
+  std::string prefix;           // key prefix of the policy, e.g. "policy."
+  std::string layout;           // what the keys looked like, e.g. "GOPS DetermPolicy (pi.{2j})"
+  std::string iteration_file;   // GOPS runs: the apprfunc file used
+  std::string entry;            // inside the file: "key 'model'", "whole module (...)", or ""
+  std::string stochastic_head;  // how a Gaussian head was exported, or ""
+  std::string flags;            // describe_flags()
 };
 
 struct ModelSpec {
@@ -71,6 +72,9 @@ struct ModelSpec {
   double k_parameter = 0.0;      // global K = softplus(k_parameter)
   std::vector<DenseSpec> k_net;  // local K network, obs_dim -> 1
   double lips_eps = 0.0;
+
+  // Stochastic actors: the action distribution whose mode() is the action ("" if unknown).
+  std::string stochastic_distribution;
 
   blob::OutputMap output_map = blob::OutputMap::kNone;
   std::vector<double> action_low;  // action_dim, with kLimits

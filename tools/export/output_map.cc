@@ -101,6 +101,30 @@ void settle_output_map(const TensorMap& tensors, const KeyLayout& layout, const 
              "map 'none'; pass --output-map tanh if it was trained with lipsnet.py's "
              "default squash_action=True");
       break;
+    case LayoutKind::kStochastic: {
+      const std::string& d = spec->stochastic_distribution;
+      if (d == "TanhGaussDistribution") {
+        natural = blob::OutputMap::kLimits, natural_from = "TanhGaussDistribution.mode()";
+      } else if (o.output_map && d == "GaussDistribution") {
+        warn(warnings, std::string("--output-map ") + output_map_flag_name(*o.output_map) +
+                           ": GaussDistribution.mode() clamps the mean to the action limits, "
+                           "which the exported policy does not");
+      } else if (!o.output_map && d == "GaussDistribution") {
+        throw ToolError(
+            "GaussDistribution.mode() clamps the mean to the action limits, and the runtime has "
+            "no clamp output map: pass --output-map none to export the unclamped mean (clamp it "
+            "on the ECU)");
+      } else if (!o.output_map && !o.action_low) {
+        throw ToolError(
+            "a Gaussian policy's squash is not stored" +
+            std::string(d.empty() ? " (no config.json policy_act_distribution)"
+                                  : " (unknown action distribution '" + d + "')") +
+            ": pass --output-map limits for a tanh squash to the action limits (GOPS "
+            "TanhGaussDistribution, the SAC/DSAC default), --output-map tanh for a plain tanh, "
+            "or --output-map none for the mean itself");
+      }
+      break;
+    }
     case LayoutKind::kFlipNet:
     case LayoutKind::kMlp:
       break;

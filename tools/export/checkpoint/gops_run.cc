@@ -207,6 +207,10 @@ GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::strin
   config.local_lips = in.boolean("policy_local_lips");
   config.lips_hidden_sizes = in.sizes("policy_lips_hidden_sizes");
   config.squash_action = in.boolean("policy_squash_action");
+  if (const json* v = in.find("policy_act_distribution"))
+    config.act_distribution = in.string("policy_act_distribution", *v);
+  if (const json* v = in.find("policy_std_type"))
+    config.std_type = in.string("policy_std_type", *v);
   return config;
 }
 

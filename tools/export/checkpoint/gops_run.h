@@ -22,6 +22,8 @@ struct GopsConfig {
   std::optional<bool> local_lips;                 // policy_local_lips
   std::vector<int> lips_hidden_sizes;             // policy_lips_hidden_sizes
   std::optional<bool> squash_action;              // policy_squash_action
+  std::string act_distribution;                   // policy_act_distribution ("" if absent)
+  std::string std_type;                           // policy_std_type ("" if absent: mlp_shared)
   std::string iteration_file;                     // which apprfunc file was read
 };
 // clang-format on
