@@ -3,11 +3,14 @@ if(NOT TARGET flipnet_export)
   return()
 endif()
 
-add_library(flipnet_export_test_models STATIC test_models.cc)
+add_library(flipnet_export_test_models STATIC test_models.cc torch_fixtures.cc)
+target_compile_definitions(flipnet_export_test_models PRIVATE ${FLIPNET_TEST_DEFINITIONS})
+target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2)
 target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
 add_executable(test_export
+  test_activation_names_accept_pytorch_spelling.cc
   test_blob_writer_layout_crc_and_reproducibility.cc
   test_c_array_header.cc
   test_detection_finds_each_arch_prefix_and_norm.cc
@@ -17,8 +20,11 @@ add_executable(test_export
   test_reference_policy_follows_semantics.cc
   test_runtime_follows_reference_on_exported_blobs.cc
   test_self_test_vector.cc
+  test_sequential_gaps_and_unsupported_layers.cc
   test_spectral_kernel_matches_full_transforms.cc
   test_spectral_norm_fold_matches_hand_computation.cc
+  test_stochastic_heads_export_their_mean.cc
+  test_whole_modules_and_wrapped_checkpoints_export.cc
 )
 target_link_libraries(test_export PRIVATE flipnet_export_test_models flipnet_catch_main)
 target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
@@ -99,6 +105,34 @@ export_cli("export_1_d_flipnet_with_obs_len" EXPECT "wrote flipnet1d.flip: flipn
   ARGS flipnet1d.safetensors -o flipnet1d.flip --activation relu --obs-len 6 --force NEEDS cli_checkpoints)
 export_cli("export_a_gops_run" EXPECT "wrote pendulum.flip: mlp .*prefix 'policy.'.*action_dim 1"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o pendulum.flip --force)
+# A run as GOPS publishes it: only the best-return snapshot apprfunc_<N>_opt.pkl.
+add_test(NAME export_cli.make_opt_only_run COMMAND ${CMAKE_COMMAND} -E copy
+         ${gops_runs}/ddpg_gym_pendulum/config.json ${cli}/opt_only_run/config.json)
+add_test(NAME export_cli.make_opt_only_run_apprfunc COMMAND ${CMAKE_COMMAND} -E copy
+         ${gops_runs}/ddpg_gym_pendulum/apprfunc/apprfunc_8000.pkl
+         ${cli}/opt_only_run/apprfunc/apprfunc_8000_opt.pkl)
+set_tests_properties(export_cli.make_opt_only_run export_cli.make_opt_only_run_apprfunc
+                     PROPERTIES FIXTURES_SETUP cli_opt_only_run)
+export_cli("export_a_gops_run_with_only_opt_files"
+  EXPECT "note: GOPS run: read apprfunc_8000_opt.pkl, the highest N of 1 best-return snapshot.*\nflipnet-export: wrote opt.flip: mlp .*prefix 'policy.'"
+  ARGS opt_only_run -o opt.flip --force NEEDS cli_opt_only_run)
+set(torch_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/torch)
+export_cli("export_a_wrapped_training_checkpoint"
+  EXPECT "note: took the state dict under key 'actor/state_dict'.*\nflipnet-export: wrote wrapped.flip: mlp"
+  ARGS ${torch_fixtures}/actor_critic_checkpoint.pt -o wrapped.flip --force --activation tanh)
+export_cli("export_with_key" EXPECT "note: took the state dict under key 'pi_b' \\(--key\\)"
+  ARGS ${torch_fixtures}/two_policies_checkpoint.pt -o key.flip --force --activation tanh --key pi_b)
+export_cli_error("wrapped_checkpoint_with_two_policies" EXPECT "several state dicts hold a policy: 'pi_a', 'pi_b'; choose one with --key NAME"
+  ARGS ${torch_fixtures}/two_policies_checkpoint.pt -o x.flip --activation tanh)
+export_cli("export_a_whole_module" EXPECT "note: read the whole module \\(torch.nn.modules.container Sequential\\).*wrote module.flip: mlp"
+  ARGS ${torch_fixtures}/dropout_mlp_module.pt -o module.flip --force FIXTURE cli_module_blob)
+export_cli("inspect_shows_the_entry_read" EXPECT "0: 3 -> 8  relu.*source_entry=whole module \\(torch.nn.modules.container Sequential\\)"
+  ARGS --inspect module.flip NEEDS cli_module_blob)
+export_cli("export_a_gops_stochastic_policy"
+  EXPECT "note: stochastic head: exported the mean: the first 2 of the 4 outputs of 'policy.policy.4'.*TanhGaussDistribution.mode\\(\\)\\)\nflipnet-export: wrote dsac.flip: mlp"
+  ARGS ${torch_fixtures}/gops_dsac_mlp_shared -o dsac.flip --force)
+export_cli_error("gauss_distribution_without_output_map" EXPECT "GaussDistribution.mode\\(\\) clamps the mean.*--output-map none"
+  ARGS ${torch_fixtures}/gops_sac_mlp_separated -o x.flip)
 export_cli_error("iteration_file_that_does_not_exist" EXPECT "apprfunc_1.pkl"
   ARGS ${gops_runs}/ddpg_gym_pendulum -o x.flip --iteration-file apprfunc_1.pkl)
 
@@ -114,6 +148,11 @@ export_cli_error("unknown_arch" EXPECT "--arch: unknown value 'cnn'"
   ARGS mlp.safetensors -o x.flip --arch cnn NEEDS cli_checkpoints)
 export_cli_error("unknown_activation" EXPECT "--activation: unknown activation 'swish'"
   ARGS mlp.safetensors -o x.flip --activation swish NEEDS cli_checkpoints)
+export_cli("pytorch_activation_names" EXPECT "wrote torch_names.flip: mlp"
+  ARGS mlp.safetensors -o torch_names.flip --force --activation nn.LeakyReLU --output-activation torch.nn.Tanh
+  NEEDS cli_checkpoints)
+export_cli_error("leaky_relu_with_another_slope" EXPECT "--activation: activation 'LeakyReLU\\(0.2\\)' is not supported .*negative_slope 0.01"
+  ARGS mlp.safetensors -o x.flip --activation "LeakyReLU(0.2)" NEEDS cli_checkpoints)
 export_cli_error("unknown_option" EXPECT "--frobnicate" ARGS mlp.safetensors -o x.flip --frobnicate)
 export_cli_error("action_low_without_action_high" EXPECT "--action-low needs --action-high"
   ARGS mlp.safetensors -o x.flip --activation relu --action-low -1,-1 NEEDS cli_checkpoints)

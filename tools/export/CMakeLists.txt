@@ -29,6 +29,8 @@ add_library(flipnet_export STATIC
   reference_policy.cc
   runtime_check.cc
   self_test.cc
+  sequential_modules.cc
+  stochastic_head.cc
   spectral_kernel.cc
   spectral_norm.cc
   tensor_access.cc

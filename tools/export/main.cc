@@ -48,7 +48,7 @@ constexpr const char* kFooter = R"(Defaults (docs/exporter.md says where each co
 be a checkpoint or an existing .flip blob. An existing output is replaced only with --force.)";
 
 struct Cli {
-  std::string input, output, inspect, c_array, iteration_file;
+  std::string input, output, inspect, c_array, iteration_file, key;
   bool force = false;
   std::map<std::string, std::string> values;  // model flag -> text, as given
   std::string dbc, obs, act;                  // the CAN binding (docs/exporter.md)
@@ -60,16 +60,17 @@ struct Cli {
 };
 
 const char* const kModelFlags[] = {
-    "--arch",      "--prefix",       "--activation",          "--output-activation",
-    "--fft",       "--norm",         "--window-order",        "--window-pad",
-    "--lips-eps",  "--k-activation", "--k-output-activation", "--obs-scale",
-    "--obs-shift", "--output-map",   "--action-low",          "--action-high",
-    "--obs-len"};
+    "--arch",      "--prefix",         "--activation",          "--output-activation",
+    "--fft",       "--norm",           "--window-order",        "--window-pad",
+    "--lips-eps",  "--k-activation",   "--k-output-activation", "--obs-scale",
+    "--obs-shift", "--output-map",     "--action-low",          "--action-high",
+    "--obs-len",   "--stochastic-head"};
 
 ft::ExportOptions to_options(const Cli& cli) {
   ft::ExportOptions o;
   o.input = cli.input;
   o.iteration_file = cli.iteration_file;
+  o.state_dict_key = cli.key;
   auto get = [&cli](const char* flag) -> const std::string* {
     const auto it = cli.values.find(flag);
     return it == cli.values.end() ? nullptr : &it->second;
@@ -93,6 +94,8 @@ ft::ExportOptions to_options(const Cli& cli) {
   if (auto v = get("--action-low")) o.action_low = ft::parse_number_list(*v, "--action-low");
   if (auto v = get("--action-high")) o.action_high = ft::parse_number_list(*v, "--action-high");
   if (auto v = get("--obs-len")) o.obs_len = ft::parse_count(*v, "--obs-len");
+  if (auto v = get("--stochastic-head"))
+    o.stochastic_head_mean = ft::parse_stochastic_head_flag(*v);
   o.can.dbc = cli.dbc;
   if (!cli.obs.empty()) o.can.obs = ft::parse_signal_list(cli.obs, "--obs");
   if (!cli.act.empty()) o.can.act = ft::parse_signal_list(cli.act, "--act");
@@ -108,7 +111,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 int run_inspect(const Cli& cli) {
   if (!cli.input.empty() || !cli.output.empty() || !cli.c_array.empty() || !cli.values.empty() ||
-      cli.force || !cli.iteration_file.empty() || cli.has_binding_flags())
+      cli.force || !cli.iteration_file.empty() || !cli.key.empty() || cli.has_binding_flags())
     throw ToolError("--inspect takes only the blob to inspect, no other arguments");
   const ft::InspectReport report = ft::inspect_blob(ft::read_file_bytes(cli.inspect), cli.inspect);
   std::cout << report.text;
@@ -131,9 +134,11 @@ int run_export(const Cli& cli) {
       throw ToolError(cli.input +
                       " is already a FlipNet blob; use --inspect, or --c-array NAME to "
                       "turn it into a header");
-    if (!cli.values.empty() || !cli.iteration_file.empty() || cli.has_binding_flags()) {
+    if (!cli.values.empty() || !cli.iteration_file.empty() || !cli.key.empty() ||
+        cli.has_binding_flags()) {
       const std::string flag = !cli.values.empty()       ? cli.values.begin()->first
                                : cli.has_binding_flags() ? "--dbc/--obs/--act"
+                               : !cli.key.empty()        ? "--key"
                                                          : "--iteration-file";
       throw ToolError(flag + " does not apply when the input " + cli.input + " is already a blob");
     }
@@ -155,6 +160,7 @@ int run_export(const Cli& cli) {
     ft::write_file_atomically(
         cli.output, ft::make_c_array_header(result.blob, cli.c_array, cli.input), cli.force);
   }
+  for (const std::string& n : result.notes) std::cout << "flipnet-export: note: " << n << "\n";
   std::cout << "flipnet-export: wrote " << cli.output << ": " << ft::describe_export(result)
             << "\n";
   return 0;
@@ -173,13 +179,18 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", cli.output, "output blob (.flip), or header (.h) with --c-array");
   app.add_option("--inspect", cli.inspect, "describe a blob (validated by the runtime) and exit");
   app.add_option("--c-array", cli.c_array, "write a C/C++ header with this array NAME to -o (.h)");
-  app.add_option("--iteration-file", cli.iteration_file,
-                 "GOPS run: apprfunc file to use (default: the reader's choice, the newest)");
+  app.add_option(
+      "--iteration-file", cli.iteration_file,
+      "GOPS run: apprfunc file to use (default: highest apprfunc_<N>.pkl, else highest _opt.pkl)");
+  app.add_option("--key", cli.key,
+                 "torch.save dict holding several objects: the state dict to read, e.g. 'model' "
+                 "or 'actor/state_dict' (default: the one with a policy layout)");
   app.add_flag("--force", cli.force, "replace an existing output");
   const char* help[] = {
       "flipnet|mlp|mlp-sn|lipsnet (default: detected)",
       "key prefix of the policy, e.g. 'policy.' (default: detected)",
-      "hidden activation: relu leaky_relu elu selu gelu silu tanh sigmoid softplus identity|linear",
+      "hidden activation: relu leaky_relu elu selu gelu silu tanh sigmoid softplus "
+      "identity|linear, or PyTorch names (LeakyReLU, nn.GELU)",
       "last-layer activation (FlipNet default tanh)",
       "FlipNet filter: 2d|1d (default: from the filter_kernel shape)",
       "FlipNet input norm: none|batch|layer (default: detected; must agree with the keys)",
@@ -193,7 +204,9 @@ int main(int argc, char** argv) {
       "none|tanh|limits (default: see below)",
       "a,b,...: action lower limits for --output-map limits",
       "a,b,...: action upper limits for --output-map limits",
-      "FlipNet window length (needed for a 1-D kernel of more than one row)"};
+      "FlipNet window length (needed for a 1-D kernel of more than one row)",
+      "mean: export the first half of a plain MLP's outputs, the mean of a Gaussian head "
+      "(detected heads: always)"};
   static_assert(sizeof help / sizeof help[0] == sizeof kModelFlags / sizeof kModelFlags[0], "");
   for (size_t i = 0; i < sizeof kModelFlags / sizeof kModelFlags[0]; ++i) {
     const std::string flag = kModelFlags[i];

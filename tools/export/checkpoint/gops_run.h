@@ -22,12 +22,21 @@ struct GopsConfig {
   std::optional<bool> local_lips;                 // policy_local_lips
   std::vector<int> lips_hidden_sizes;             // policy_lips_hidden_sizes
   std::optional<bool> squash_action;              // policy_squash_action
+  std::string act_distribution;                   // policy_act_distribution ("" if absent)
+  std::string std_type;                           // policy_std_type ("" if absent: mlp_shared)
   std::string iteration_file;                     // which apprfunc file was read
 };
 // clang-format on
 
+// The apprfunc file picked and why, for the user ("read apprfunc_8000_opt.pkl: ...").
+struct GopsCheckpointChoice {
+  std::string path;
+  std::string note;  // "read apprfunc_8000.pkl, the highest N of ..."
+};
+
 struct GopsRun {
   GopsConfig config;
+  std::string choice_note;                // GopsCheckpointChoice::note
   std::string checkpoint_path;            // run_dir/apprfunc/apprfunc_<iteration>.pkl
   std::vector<uint8_t> checkpoint_bytes;  // the bytes the tensors were read from
   TensorMap tensors;  // every key with its prefix ("policy.", "q.", ...); the caller picks
@@ -43,9 +52,10 @@ GopsConfig read_gops_config(const std::string& config_path);
 GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::string& config_path);
 
 // The apprfunc file to read: `iteration_file` if given (a name inside run_dir/apprfunc/, or a path
-// to an existing file), else apprfunc_<N>.pkl with the highest N. apprfunc_<N>_opt.pkl files
-// (GOPS's best-so-far snapshots) are skipped unless named explicitly.
-std::string select_gops_checkpoint(const std::string& run_dir, const std::string& iteration_file);
+// to an existing file), else apprfunc_<N>.pkl with the highest N, else (a run holding only GOPS's
+// best-return snapshots) apprfunc_<N>_opt.pkl with the highest N. N compares numerically.
+GopsCheckpointChoice select_gops_checkpoint(const std::string& run_dir,
+                                            const std::string& iteration_file);
 
 // config + selected checkpoint, read as a torch.save zip.
 GopsRun read_gops_run(const std::string& run_dir, const std::string& iteration_file = "");
