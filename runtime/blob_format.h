@@ -84,7 +84,9 @@ enum class InputNorm : uint32_t {
   kLayerNorm = 2,  // over obs_dim, then x * kNormScale + kNormShift
 };
 enum class WindowOrder : uint32_t { kOldestFirst = 0, kNewestFirst = 1 };
-enum class WindowPad : uint32_t { kZeros = 0, kFirst = 1 };
+// docs/policy-semantics.md section 2: zero network inputs, x_0 repeated, or only the rows
+// received (rfft2 zero-fills the rest after the norm).
+enum class WindowPad : uint32_t { kZeros = 0, kFirst = 1, kShortHistory = 2 };
 enum class OutputMap : uint32_t { kNone = 0, kTanh = 1, kLimits = 2 };
 enum class LipschitzK : uint32_t { kNone = 0, kGlobal = 1, kLocal = 2 };
 enum class Activation : uint32_t {

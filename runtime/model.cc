@@ -76,7 +76,7 @@ Status check_enums(const blob::ModelRecord& m) {
   if (m.filter > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "filter");
   if (m.input_norm > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "input norm");
   if (m.window_order > 1) return Status::Error(ErrorCode::kUnknownEnumValue, "window order");
-  if (m.window_pad > 1) return Status::Error(ErrorCode::kUnknownEnumValue, "window padding");
+  if (m.window_pad > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "window padding");
   if (m.output_map > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "output map");
   if (m.lipschitz_k > 2) return Status::Error(ErrorCode::kUnknownEnumValue, "Lipschitz K");
   if (m.source_architecture < 1 || m.source_architecture > 4)

@@ -24,11 +24,12 @@ Status SpectralWindow::init(const Model& model, Arena& arena) {
   bins_ = model.obs_dim / 2 + 1;
   ring_.length = model.obs_len;
   ring_.order = model.window_order;
+  ring_.pad = model.window_pad;
   const size_t spectrum = 2 * size_t{bins_};
   spectra_ = arena.allocate<float>(model.obs_len * spectrum);
   kernel_ = arena.allocate<float>(model.obs_len * spectrum);
   pad_spectrum_ = arena.allocate<float>(spectrum);
-  zero_spectrum_ = arena.allocate<float>(spectrum);
+  reset_pad_ = arena.allocate<float>(spectrum);
   sum_ = arena.allocate<float>(spectrum);
   transform_ = arena.allocate<ComplexFloat>(bins_);
   float* scratch = arena.allocate<float>(model.obs_dim);
@@ -41,18 +42,19 @@ Status SpectralWindow::init(const Model& model, Arena& arena) {
   const auto* kernel = reinterpret_cast<const ComplexFloat*>(model.spectral_kernel);
   for (uint32_t position = 0; position < model.obs_len; ++position)
     split(kernel + size_t{position} * bins_, bins_, kernel_ + position * spectrum);
-  // Zero padding means zero network inputs, which the norm still maps (LayerNorm: to its bias).
+  // Zero padding means zero network inputs, which the norm still maps (LayerNorm: to its bias);
+  // rfft2 zero-fills a short history after the norm, so its padding rows stay zero.
   for (uint32_t i = 0; i < model.obs_dim; ++i) scratch[i] = 0.0f;
-  normalize_row(model, scratch, scratch);
+  if (model.window_pad != blob::WindowPad::kShortHistory) normalize_row(model, scratch, scratch);
   fft_.forward(scratch, transform_);
-  split(transform_, bins_, zero_spectrum_);
+  split(transform_, bins_, reset_pad_);
   reset();
   return Status::Ok();
 }
 
 void SpectralWindow::reset() {
   ring_.reset();
-  copy(zero_spectrum_, 2 * bins_, pad_spectrum_);
+  copy(reset_pad_, 2 * bins_, pad_spectrum_);
 }
 
 void SpectralWindow::push(const float* row) {

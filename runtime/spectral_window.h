@@ -35,10 +35,10 @@ class SpectralWindow {
   uint32_t bins_ = 0;
   WindowRing ring_;
   // Split spectra of 2 * bins floats each.
-  float* spectra_ = nullptr;        // obs_len of them, by ring slot
-  float* kernel_ = nullptr;         // obs_len of them, by window position (the blob's G, split)
-  float* pad_spectrum_ = nullptr;   // the spectrum padding rows have now
-  float* zero_spectrum_ = nullptr;  // spectrum of norm(0): padding before any row
+  float* spectra_ = nullptr;       // obs_len of them, by ring slot
+  float* kernel_ = nullptr;        // obs_len of them, by window position (the blob's G, split)
+  float* pad_spectrum_ = nullptr;  // the spectrum padding rows have now
+  float* reset_pad_ = nullptr;     // padding's spectrum at reset: of norm(0), 0 for a short history
   float* sum_ = nullptr;
   ComplexFloat* transform_ = nullptr;  // bins, the FFT's interleaved input or output
   RealFft fft_;                        // one plan serves both directions

@@ -8,19 +8,22 @@ Status TemporalWindow::init(const Model& model, Arena& arena) {
   model_ = &model;
   ring_.length = model.obs_len;
   ring_.order = model.window_order;
+  ring_.pad = model.window_pad;
   rows_ = arena.allocate<float>(size_t{model.obs_len} * model.obs_dim);
   pad_row_ = arena.allocate<float>(model.obs_dim);
-  zero_row_ = arena.allocate<float>(model.obs_dim);
+  reset_pad_ = arena.allocate<float>(model.obs_dim);
   if (arena.is_measuring() || arena.overflowed()) return Status::Ok();
-  for (uint32_t i = 0; i < model.obs_dim; ++i) zero_row_[i] = 0.0f;
-  normalize_row(model, zero_row_, zero_row_);
+  // As the 2-D filter: norm(0), except that a short history's padding rows stay zero.
+  for (uint32_t i = 0; i < model.obs_dim; ++i) reset_pad_[i] = 0.0f;
+  if (model.window_pad != blob::WindowPad::kShortHistory)
+    normalize_row(model, reset_pad_, reset_pad_);
   reset();
   return Status::Ok();
 }
 
 void TemporalWindow::reset() {
   ring_.reset();
-  for (uint32_t i = 0; i < model_->obs_dim; ++i) pad_row_[i] = zero_row_[i];
+  for (uint32_t i = 0; i < model_->obs_dim; ++i) pad_row_[i] = reset_pad_[i];
 }
 
 void TemporalWindow::push(const float* row) {

@@ -21,9 +21,9 @@ class TemporalWindow {
  private:
   const Model* model_ = nullptr;
   WindowRing ring_;
-  float* rows_ = nullptr;      // obs_len x obs_dim, by ring slot
-  float* pad_row_ = nullptr;   // the row padding positions hold now
-  float* zero_row_ = nullptr;  // norm(0)
+  float* rows_ = nullptr;       // obs_len x obs_dim, by ring slot
+  float* pad_row_ = nullptr;    // the row padding positions hold now
+  float* reset_pad_ = nullptr;  // padding before any row: norm(0); 0 for a short history
 };
 
 }  // namespace flipnet

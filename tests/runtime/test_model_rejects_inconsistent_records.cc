@@ -54,6 +54,14 @@ TEST_CASE("prepare_model refuses records that do not describe one network", "[mo
     f.set_u32(model_field(f, 6), 7);
     CHECK(prepare_code(f) == ErrorCode::kUnknownEnumValue);
   }
+  SECTION("unknown window padding") {
+    f.set_u32(model_field(f, 7), 3);
+    CHECK(prepare_code(f) == ErrorCode::kUnknownEnumValue);
+  }
+  SECTION("short-history padding is a known one") {
+    f.set_u32(model_field(f, 7), 2);
+    CHECK(prepare_code(f) == ErrorCode::kOk);
+  }
   SECTION("limits output map without limits") {
     f.set_u32(model_field(f, 8), 2);
     CHECK(prepare_code(f) == ErrorCode::kTensorMissing);
