@@ -90,6 +90,34 @@ export_cli("export_flipnet" EXPECT "wrote flipnet2d.flip: flipnet .*obs_len 4"
   NEEDS cli_checkpoints FIXTURE cli_blob)
 export_cli("inspect" EXPECT "LayerNorm.*self-test +7 steps.*pass.*arena [0-9]+ bytes.*source_sha256=[0-9a-f]+"
   ARGS --inspect flipnet2d.flip NEEDS cli_blob)
+# The window at episode start: gymnasium's padding_type names, the short history, the warning
+# when the checkpoint's window convention is left to the defaults.
+export_cli("window_left_to_the_defaults_is_a_warning"
+  EXPECT "warning: --window-order and --window-pad not given: .*using --window-order oldest-first --window-pad first \\(gymnasium FrameStackObservation's defaults"
+  ARGS flipnet2d.safetensors -o flipnet2d-defaults.flip --activation gelu --force NEEDS cli_checkpoints)
+foreach(pad first reset zero short)
+  export_cli("window_pad_${pad}" EXPECT "wrote flipnet2d-${pad}.flip"
+    ARGS flipnet2d.safetensors -o flipnet2d-${pad}.flip --activation gelu --window-order newest-first
+         --window-pad ${pad} --force
+    NEEDS cli_checkpoints FIXTURE cli_window_${pad})
+endforeach()
+add_test(NAME "export_cli.window_pad_reset_is_first_byte_for_byte"
+  COMMAND ${CMAKE_COMMAND} -E compare_files flipnet2d-reset.flip flipnet2d-first.flip
+  WORKING_DIRECTORY ${cli})
+set_tests_properties("export_cli.window_pad_reset_is_first_byte_for_byte" PROPERTIES
+  FIXTURES_REQUIRED "cli_window_reset;cli_window_first")
+export_cli("inspect_window_pad_reset"
+  EXPECT "window +newest-first, padding first \\(the first observation repeated; gymnasium padding_type \"reset\"\\)"
+  ARGS --inspect flipnet2d-reset.flip NEEDS cli_window_reset)
+export_cli("inspect_window_pad_zero"
+  EXPECT "window +newest-first, padding zeros \\(zero network inputs; gymnasium padding_type \"zero\"\\)"
+  ARGS --inspect flipnet2d-zero.flip NEEDS cli_window_zero)
+export_cli("inspect_window_pad_short"
+  EXPECT "window +newest-first, padding short \\(only the rows received; rfft2 zero-fills the rest after the norm\\)"
+  ARGS --inspect flipnet2d-short.flip NEEDS cli_window_short)
+export_cli_error("unknown_window_pad" EXPECT "--window-pad: unknown value 'ones' \\(expected zeros\\|first\\|short\\|zero\\|reset\\)"
+  ARGS flipnet2d.safetensors -o x.flip --activation gelu --window-pad ones NEEDS cli_checkpoints)
+
 export_cli("c_array_from_a_blob" EXPECT "wrote flipnet2d.h"
   ARGS flipnet2d.flip -o flipnet2d.h --c-array flipnet2d_model --force NEEDS cli_blob FIXTURE cli_header)
 add_test(NAME "export_cli.c_array_content" COMMAND ${CMAKE_COMMAND} -E cat ${cli}/flipnet2d.h)

@@ -34,8 +34,33 @@ TEST_CASE("FlipNet 2-D without norm: arch, obs_len from the kernel, tanh output 
   CHECK(s.policy[0].activation == blob::Activation::kGelu);
   CHECK(s.policy[2].activation == blob::Activation::kTanh);
   CHECK(s.output_map == blob::OutputMap::kNone);
+}
+
+TEST_CASE("FlipNet window: gymnasium FrameStackObservation's defaults, with a warning") {
+  Rng rng(14);
+  const TensorMap map = testing::flipnet_tensors(4, 3, {8}, 1, true, TestNorm::kNone, rng);
+  std::vector<std::string> warnings;
+  const ModelSpec s = build(map, {}, &warnings);
+  // gymnasium.wrappers.FrameStackObservation: rows oldest first, padding_type="reset".
   CHECK(s.window_order == blob::WindowOrder::kOldestFirst);
-  CHECK(s.window_pad == blob::WindowPad::kZeros);
+  CHECK(s.window_pad == blob::WindowPad::kFirst);
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Contains("--window-order and --window-pad not given") &&
+                              Contains("--window-order oldest-first --window-pad first"));
+
+  ExportOptions o;
+  o.window_order = blob::WindowOrder::kNewestFirst;
+  warnings.clear();
+  CHECK(build(map, o, &warnings).window_pad == blob::WindowPad::kFirst);
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Contains("--window-pad not given"));
+
+  o.window_pad = blob::WindowPad::kShortHistory;
+  warnings.clear();
+  const ModelSpec given = build(map, o, &warnings);
+  CHECK(given.window_order == blob::WindowOrder::kNewestFirst);
+  CHECK(given.window_pad == blob::WindowPad::kShortHistory);
+  CHECK(warnings.empty());
 }
 
 TEST_CASE("FlipNet norm: running_mean means batch, weight/bias alone means layer") {
@@ -219,7 +244,10 @@ TEST_CASE("Keys under the prefix that the layout does not use are reported") {
   TensorMap map = testing::flipnet_tensors(3, 4, {8}, 1, true, TestNorm::kNone, rng);
   map["lambda_extra"] = testing::constant_tensor({}, 1.0);
   std::vector<std::string> warnings;
-  build(map, {}, &warnings);
+  ExportOptions o;  // the window given, so the only warning is about the keys
+  o.window_order = blob::WindowOrder::kOldestFirst;
+  o.window_pad = blob::WindowPad::kFirst;
+  build(map, o, &warnings);
   REQUIRE(warnings.size() == 1);
   CHECK_THAT(warnings[0], Contains("lambda_extra"));
 }

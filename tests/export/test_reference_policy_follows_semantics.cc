@@ -46,6 +46,9 @@ TEST_CASE("window rows: oldest-first / newest-first, zeros / first padding, on n
       {O::kNewestFirst, P::kZeros, {2, 0, 0}, {4, 2, 0}, {8, 6, 4}},
       {O::kOldestFirst, P::kFirst, {2, 2, 2}, {2, 2, 4}, {4, 6, 8}},
       {O::kNewestFirst, P::kFirst, {2, 2, 2}, {4, 2, 2}, {8, 6, 4}},
+      // Short history: only the rows received, as FlipNet.py would be handed them.
+      {O::kOldestFirst, P::kShortHistory, {2}, {2, 4}, {4, 6, 8}},
+      {O::kNewestFirst, P::kShortHistory, {2}, {4, 2}, {8, 6, 4}},
   };
   for (const Case& c : cases) {
     const ModelSpec s = window_spec(c.order, c.pad);
@@ -60,7 +63,7 @@ TEST_CASE("window rows: oldest-first / newest-first, zeros / first padding, on n
     CHECK(p.window() == c.after4);
     p.reset();
     p.step({5.0});
-    CHECK(p.window()[c.order == O::kOldestFirst ? 2 : 0] == 12.0);
+    CHECK(p.window()[c.order == O::kOldestFirst ? p.window().size() - 1 : 0] == 12.0);
   }
 }
 
@@ -78,6 +81,38 @@ TEST_CASE("LayerNorm applies to zero padding rows too, giving its bias") {
   p.step({1, 2, 3, 4});
   const std::vector<double> padded = reference_filter(s, std::vector<double>(12, 0.0));
   for (size_t i = 0; i < 4; ++i) CHECK(padded[i] == Approx(s.norm_bias[i]).margin(1e-12));
+}
+
+TEST_CASE("a short history is zero-filled after the norm, not given the LayerNorm bias") {
+  testing::Rng rng(53);
+  ExportOptions o;
+  o.activation = blob::Activation::kRelu;
+  const ModelSpec s = build_model_spec(testing::source_of(testing::flipnet_tensors(
+                                           3, 4, {4}, 1, true, testing::TestNorm::kLayer, rng)),
+                                       o, nullptr);
+  const std::vector<double> row{1, -2, 3, 0.5};
+  ModelSpec no_norm = s;
+  no_norm.norm = NormSpec::kNone;
+  // The one row, normalized by hand (biased variance, eps 1e-5), then two zero rows.
+  double mean = 0, var = 0;
+  for (double v : row) mean += v / 4;
+  for (double v : row) var += (v - mean) * (v - mean) / 4;
+  std::vector<double> window(12, 0.0);
+  for (size_t i = 0; i < 4; ++i)
+    window[i] = (row[i] - mean) / std::sqrt(var + 1e-5) * s.norm_weight[i] + s.norm_bias[i];
+  const std::vector<double> normalized_then_zeros = reference_filter(no_norm, window);
+  const std::vector<double> short_history = reference_filter(s, row);
+  const std::vector<double> zero_rows = reference_filter(s, [&] {
+    std::vector<double> w(12, 0.0);
+    std::copy(row.begin(), row.end(), w.begin());
+    return w;
+  }());
+  double differs = 0;
+  for (size_t i = 0; i < 4; ++i) {
+    CHECK(short_history[i] == Approx(normalized_then_zeros[i]).margin(1e-12));
+    differs = std::fmax(differs, std::fabs(short_history[i] - zero_rows[i]));
+  }
+  CHECK(differs > 1e-3);  // zero network inputs would have become the bias
 }
 
 TEST_CASE("LipsNet: K f / (||J_f||_F + eps) with J_f by forward mode equals finite differences") {

@@ -62,7 +62,8 @@ ExportOptions with(blob::Activation hidden) {
 TEST_CASE("FlipNet 2-D: every norm, window order and padding") {
   for (TestNorm norm : {TestNorm::kNone, TestNorm::kLayer, TestNorm::kBatch}) {
     for (auto order : {blob::WindowOrder::kOldestFirst, blob::WindowOrder::kNewestFirst}) {
-      for (auto pad : {blob::WindowPad::kZeros, blob::WindowPad::kFirst}) {
+      for (auto pad :
+           {blob::WindowPad::kZeros, blob::WindowPad::kFirst, blob::WindowPad::kShortHistory}) {
         Rng rng(71);
         ExportOptions o = with(blob::Activation::kGelu);
         o.window_order = order;
@@ -96,6 +97,23 @@ TEST_CASE("FlipNet 1-D: even and odd window lengths") {
     check_runtime_against_reference(
         testing::source_of(testing::flipnet_tensors(l, 5, {10}, 3, false, TestNorm::kNone, rng)),
         o);
+  }
+}
+
+TEST_CASE("FlipNet 1-D: every window order and padding") {
+  for (auto order : {blob::WindowOrder::kOldestFirst, blob::WindowOrder::kNewestFirst}) {
+    for (auto pad :
+         {blob::WindowPad::kZeros, blob::WindowPad::kFirst, blob::WindowPad::kShortHistory}) {
+      Rng rng(75);
+      ExportOptions o = with(blob::Activation::kElu);
+      o.obs_len = 5;
+      o.window_order = order;
+      o.window_pad = pad;
+      INFO("order " << static_cast<int>(order) << " pad " << static_cast<int>(pad));
+      check_runtime_against_reference(
+          testing::source_of(testing::flipnet_tensors(5, 4, {8}, 2, false, TestNorm::kNone, rng)),
+          o);
+    }
   }
 }
 

@@ -45,8 +45,13 @@ constexpr Choice<NormFlag> kNorms[] = {
     {"none", NormFlag::kNone}, {"batch", NormFlag::kBatch}, {"layer", NormFlag::kLayer}};
 constexpr Choice<blob::WindowOrder> kOrders[] = {{"oldest-first", blob::WindowOrder::kOldestFirst},
                                                  {"newest-first", blob::WindowOrder::kNewestFirst}};
+// Gymnasium's FrameStackObservation padding_type names ("zero", "reset") come after ours, so a
+// blob's metadata always names a padding the same way.
 constexpr Choice<blob::WindowPad> kPads[] = {{"zeros", blob::WindowPad::kZeros},
-                                             {"first", blob::WindowPad::kFirst}};
+                                             {"first", blob::WindowPad::kFirst},
+                                             {"short", blob::WindowPad::kShortHistory},
+                                             {"zero", blob::WindowPad::kZeros},
+                                             {"reset", blob::WindowPad::kFirst}};
 constexpr Choice<blob::OutputMap> kMaps[] = {{"none", blob::OutputMap::kNone},
                                              {"tanh", blob::OutputMap::kTanh},
                                              {"limits", blob::OutputMap::kLimits}};

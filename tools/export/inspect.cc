@@ -35,6 +35,19 @@ std::string format_floats(const std::vector<double>& v) {
   return format_list(v, 16, true);
 }
 
+// What the first obs_len - 1 steps after a reset see (docs/policy-semantics.md section 2).
+const char* padding_meaning(blob::WindowPad pad) {
+  switch (pad) {
+    case blob::WindowPad::kZeros:
+      return "zero network inputs; gymnasium padding_type \"zero\"";
+    case blob::WindowPad::kFirst:
+      return "the first observation repeated; gymnasium padding_type \"reset\"";
+    case blob::WindowPad::kShortHistory:
+      return "only the rows received; rfft2 zero-fills the rest after the norm";
+  }
+  return "?";
+}
+
 const char* section_name(uint32_t kind) {
   switch (kind) {
     case 1:
@@ -101,10 +114,12 @@ void describe_model(std::ostream& o, const BlobView& v) {
       << "\n";
   else
     o << "  filter        none\n";
-  if (m.filter != 0)
+  if (m.filter != 0) {
+    const auto pad = static_cast<blob::WindowPad>(m.window_pad);
     o << "  window        "
       << window_order_flag_name(static_cast<blob::WindowOrder>(m.window_order)) << ", padding "
-      << window_pad_flag_name(static_cast<blob::WindowPad>(m.window_pad)) << "\n";
+      << window_pad_flag_name(pad) << " (" << padding_meaning(pad) << ")\n";
+  }
   o << "  policy layers " << m.policy_layer_count << "\n";
   describe_layers(o, v, blob::Network::kPolicy);
   if (m.lipschitz_k == static_cast<uint32_t>(blob::LipschitzK::kGlobal))

@@ -43,7 +43,8 @@ constexpr const char* kFooter = R"(Defaults (docs/exporter.md says where each co
                              policy_squash_action), else none (public LipsNet: pass tanh if
                              trained with squash_action); limits with --action-low/-high
   --action-low/-high         checkpoint act_low_lim/act_high_lim, else config.json limits
-  --window-order, --window-pad   oldest-first, zeros
+  --window-order, --window-pad   oldest-first, first: gymnasium FrameStackObservation's
+                             defaults (a warning says so when either is left out)
 --c-array NAME writes a C/C++ header (not the .flip) to -o, which must end in .h; the input may
 be a checkpoint or an existing .flip blob. An existing output is replaced only with --force.)";
 
@@ -184,7 +185,8 @@ int main(int argc, char** argv) {
       "FlipNet filter: 2d|1d (default: from the filter_kernel shape)",
       "FlipNet input norm: none|batch|layer (default: detected; must agree with the keys)",
       "FlipNet window rows: oldest-first (default)|newest-first",
-      "FlipNet padding before the window fills: zeros (default)|first",
+      "FlipNet padding until the window fills: first|reset (default: the first observation "
+      "repeated), zeros|zero, short (only the rows received)",
       "LipsNet eps in K f / (||J_f|| + eps) (default: config.json policy_eps, else 1e-4)",
       "LipsNet local K hidden activation (default tanh)",
       "LipsNet local K last activation (default: GOPS softplus, public LipsNet identity)",

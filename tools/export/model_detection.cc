@@ -81,8 +81,20 @@ void build_flipnet(const Build& b, ModelSpec* spec) {
                      "FlipNet.py has no default hidden activation (its example uses nn.GELU) and "
                      "a state dict stores none");
   read_flipnet_filter(b.tensors(), b.layout.prefix, spec->policy.front().inputs, b.o, spec);
+  // Gymnasium FrameStackObservation's defaults. A checkpoint does not record how its window was
+  // built, and a wrong guess changes the first obs_len - 1 actions after every reset, so say so.
   spec->window_order = b.o.window_order.value_or(blob::WindowOrder::kOldestFirst);
-  spec->window_pad = b.o.window_pad.value_or(blob::WindowPad::kZeros);
+  spec->window_pad = b.o.window_pad.value_or(blob::WindowPad::kFirst);
+  if (b.o.window_order && b.o.window_pad) return;
+  const char* missing = b.o.window_order ? "--window-pad"
+                        : b.o.window_pad ? "--window-order"
+                                         : "--window-order and --window-pad";
+  b.warn(
+      std::string(missing) +
+      " not given: a checkpoint does not record how its window was built; using --window-order " +
+      window_order_flag_name(spec->window_order) + " --window-pad " +
+      window_pad_flag_name(spec->window_pad) +
+      " (gymnasium FrameStackObservation's defaults; docs/exporter.md, 'Episode start')");
 }
 
 void build_k_network(const Build& b, ModelSpec* spec, const std::string& global_key,

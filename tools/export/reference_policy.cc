@@ -43,8 +43,10 @@ std::vector<double> reference_network_input(const ModelSpec& spec,
 
 std::vector<double> reference_filter(const ModelSpec& spec, const std::vector<double>& window) {
   const uint32_t l = spec.obs_len, d = spec.obs_dim;
-  std::vector<double> x(window.size());
-  for (uint32_t t = 0; t < l; ++t) {
+  const size_t rows = window.size() / d;
+  // Rows beyond those given are zero after the norm, as rfft2(x, s=(L, D)) fills a short x.
+  std::vector<double> x(size_t{l} * d, 0.0);
+  for (size_t t = 0; t < rows; ++t) {
     const std::vector<double> row(window.begin() + size_t{t} * d,
                                   window.begin() + size_t{t + 1} * d);
     const std::vector<double> n = normalized_row(spec, row);
@@ -128,8 +130,10 @@ std::vector<double> reference_output_map(const ModelSpec& spec, std::vector<doub
 
 std::vector<double> ReferencePolicy::window() const {
   const ModelSpec& s = *spec_;
-  const size_t l = s.obs_len, d = s.obs_dim;
-  const size_t have = inputs_.size() < l ? inputs_.size() : l;
+  const size_t d = s.obs_dim;
+  const size_t have = inputs_.size() < s.obs_len ? inputs_.size() : s.obs_len;
+  // A short history is the tensor of the rows received, as FlipNet.py is handed it.
+  const size_t l = s.window_pad == blob::WindowPad::kShortHistory ? have : s.obs_len;
   const std::vector<double> pad = s.window_pad == blob::WindowPad::kFirst && !inputs_.empty()
                                       ? inputs_.front()
                                       : std::vector<double>(d, 0.0);

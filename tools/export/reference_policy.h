@@ -19,7 +19,8 @@ class ReferencePolicy {
   void reset() { inputs_.clear(); }
   // Raw observation (obs_dim values) -> action (action_dim values).
   std::vector<double> step(const std::vector<double>& observation);
-  // The window (obs_len x obs_dim, row-major, before the norm) of the last step.
+  // The window (obs_len x obs_dim, row-major, before the norm) of the last step; with
+  // short-history padding only the rows received, min(steps, obs_len) of them.
   std::vector<double> window() const;
   // The network output before the output map, of the last step.
   const std::vector<double>& last_head_output() const { return head_; }
@@ -33,7 +34,8 @@ class ReferencePolicy {
 // The stages, for tests.
 std::vector<double> reference_network_input(const ModelSpec& spec,
                                             const std::vector<double>& observation);
-// Norm of each row, then row 0 of the full inverse transform (obs_dim values).
+// Norm of each row, then row 0 of the full inverse transform (obs_dim values). A window of fewer
+// than obs_len rows is zero-filled after the norm, as FlipNet.py's rfft2(x, s=(L, D)) does.
 std::vector<double> reference_filter(const ModelSpec& spec, const std::vector<double>& window);
 
 struct MlpResult {
