@@ -258,17 +258,24 @@ def make_obs(rng, steps, dim, scale, zero_rows=()):
 
 
 def windows(x, L, order, padding):
-    """x (T, D) float64 network inputs -> list of (L, D) windows per docs/policy-semantics.md sec. 2."""
+    """x (T, D) float64 network inputs -> list of windows per docs/policy-semantics.md sec. 2: (L, D),
+    or with padding "short" only the min(t+1, L) rows received, the tensor FlipNet is handed then."""
     out = []
     T, D = x.shape
     for t in range(T):
         n = min(t + 1, L)
         rows = [x[i] for i in range(t - n + 1, t + 1)]  # oldest .. newest
-        pad = np.zeros(D) if padding == "zeros" else x[0]
-        rows = [pad] * (L - n) + rows  # padding is older than every real row
+        if padding != "short":
+            pad = np.zeros(D) if padding == "zeros" else x[0]
+            rows = [pad] * (L - n) + rows  # padding is older than every real row
         w = np.stack(rows)
         out.append(w if order == "oldest-first" else w[::-1].copy())
     return out
+
+
+def zero_rows_to(X, L):
+    """What rfft2(x, s=(L, D)) / rfft(x, n=L) do to a tensor of fewer than L rows: zero rows at the end."""
+    return np.concatenate([X, np.zeros((L - X.shape[0], X.shape[1]))]) if X.shape[0] < L else X
 
 
 def c2r_doc(Z, N):
@@ -292,14 +299,14 @@ def check_flip_formulas(net, wins):
             xt = torch.from_numpy(w)[None]
             y_torch = net.filt(xt)[0, 0].numpy()
             if net.enable_fft_2d:
-                X = net.apply_norm(xt)[0].numpy()
+                X = zero_rows_to(net.apply_norm(xt)[0].numpy(), L)  # a short window's zeros follow the norm
                 u = np.arange(L)
                 # G[t, v] = sum_u K[u, v] e^{-2 pi i u t / L} / (L D)
                 G = np.exp(-2j * np.pi * np.outer(u, u) / L) @ K / (L * D)
                 Fr = np.stack([np.fft.rfft(X[t]) for t in range(L)])  # unscaled row spectra
                 y_doc = c2r_doc((Fr * G).sum(axis=0), D)
             else:
-                X = w
+                X = zero_rows_to(w, L)
                 t = np.arange(L)
                 h = np.tile(K[0].real, (L, 1)).astype(np.float64)
                 for k in range(1, (L + 1) // 2):
@@ -362,16 +369,18 @@ def emit(name, ckpt_rel, export_args, net, obs, *, L=1, order="oldest-first", pa
     sh = np.zeros(D) if shift is None else np.asarray(shift, np.float64)
     x64 = (obs.astype(np.float64) + sh) * sc
     x32 = ((obs + sh.astype(np.float32)) * sc.astype(np.float32)).astype(np.float32)
-    if windowed:
+    if windowed:  # one (1, rows, D) tensor per step: with padding "short" fewer than L rows at first
         w64, w32 = windows(x64, L, order, padding), windows(x32.astype(np.float64), L, order, padding)
-        in64 = torch.from_numpy(np.stack(w64))
-        in32 = torch.from_numpy(np.stack(w32)).float()
+        step64 = [torch.from_numpy(w[None]) for w in w64]
+        step32 = [torch.from_numpy(w[None]).float() for w in w32]
     else:
         in64, in32 = torch.from_numpy(x64), torch.from_numpy(x32)
+        step64 = [in64[t:t + 1] for t in range(T)]
+        step32 = [in32[t:t + 1] for t in range(T)]
     grad_ctx = torch.enable_grad if lips_check else torch.no_grad
     with grad_ctx():
-        exp = np.stack([out_map(net64(in64[t:t + 1]), omap, low, high).detach()[0].numpy() for t in range(T)])
-        f32 = np.stack([out_map(net32(in32[t:t + 1]), omap, low, high).detach()[0].numpy() for t in range(T)])
+        exp = np.stack([out_map(net64(x), omap, low, high).detach()[0].numpy() for x in step64])
+        f32 = np.stack([out_map(net32(x), omap, low, high).detach()[0].numpy() for x in step32])
     assert np.all(np.isfinite(exp)), name
     info = {}
     if flip_check:
@@ -409,6 +418,18 @@ def emit(name, ckpt_rel, export_args, net, obs, *, L=1, order="oldest-first", pa
     print(f"{name:34s} T={T:3d} D={D:3d} A={A} L={L:2d} f32err={e32:.2e}")
 
 
+def report_padding_differences(family, L):
+    """Prints how far apart the paddings' actions are in the first L - 1 steps (after that they agree)."""
+    actions = {e["name"][len(family) + 1:]: np.loadtxt(ROOT / e["expected_actions"], delimiter=",", ndmin=2)
+               for e in MANIFEST if e["name"].startswith(family + "_")}
+    for a, b in (("zeros", "first"), ("zeros", "short"), ("first", "short")):
+        for order in ("oldest", "newest"):
+            x, y = actions[f"{order}_{a}"], actions[f"{order}_{b}"]
+            assert np.array_equal(x[L - 1:], y[L - 1:]), (family, order, a, b)
+            print(f"  {family} {order}-first: max |{a} - {b}| over steps 0..{L - 2} = "
+                  f"{np.max(np.abs(x[:L - 1] - y[:L - 1])):.3g}")
+
+
 def seed(name):
     s = zlib.crc32(name.encode())
     torch.manual_seed(s)
@@ -441,8 +462,9 @@ def fmt_list(v):
 # --------------------------------------------------------------------------------------------
 def flipnet_case(name, L, D, hidden, act, A, *, norm="none", order="oldest-first", padding="zeros",
                  out_act=None, fft="2d", long=False, obs_scale=1.0, steps=None, dtype=torch.float32,
-                 save="pt", prefix="", explicit_prefix=True, flag_obs_scale=None, limits=None, desc=""):
-    rng = seed(name)
+                 save="pt", prefix="", explicit_prefix=True, flag_obs_scale=None, limits=None, desc="",
+                 seed_name=None):
+    rng = seed(seed_name or name)  # cases sharing a seed_name share the network and the stream
     out_cls = ACTS[out_act] if out_act else nn.Tanh
     norm_t = {"none": "none", "batch": "batch_norm", "layer": "layer_norm"}[norm]
     net = FlipNet([D] + hidden + [A], D, L, ACTS[act], out_cls, fft_2d=(fft == "2d"), norm=norm_t)
@@ -534,6 +556,23 @@ def build_cases():
                  desc="1-D filter, even L, even D, zero padding")
     flipnet_case("flip1d_L1_D4_selu", 1, 4, [8], "selu", 2, fft="1d", out_act="sigmoid",
                  desc="1-D filter with L=1: kernel (1, D), taps = Re K[0]")
+    # ---------------- episode start: every padding x order x filter ----------------
+    # One network and stream per family, so the families' cases differ only in the window.
+    families = [
+        ("window_2d_ln_L6_D5", dict(L=6, D=5, hidden=[12, 12], act="gelu", A=2, norm="layer")),
+        ("window_2d_bn_L7_D4", dict(L=7, D=4, hidden=[12], act="elu", A=2, norm="batch", out_act="identity")),
+        ("window_1d_L6_D3", dict(L=6, D=3, hidden=[12], act="tanh", A=2, fft="1d")),
+    ]
+    for family, k in families:
+        for order in ("oldest-first", "newest-first"):
+            for padding in ("zeros", "first", "short"):
+                name = f"{family}_{order.split('-')[0]}_{padding}"
+                how = {"zeros": "zero network inputs", "first": "x_0 repeated",
+                       "short": "only the rows received (a shorter tensor; rfft zero-fills the end)"}[padding]
+                flipnet_case(name, k["L"], k["D"], k["hidden"], k["act"], k["A"], norm=k.get("norm", "none"),
+                             order=order, padding=padding, out_act=k.get("out_act"), fft=k.get("fft", "2d"),
+                             seed_name=family, desc=f"episode start, {order}, padding {padding}: {how}")
+        report_padding_differences(family, k["L"])
     # ---------------- dtype / container variants ----------------
     flipnet_case("dtype_f64_flip2d_L6_D5_ln", 6, 5, [12], "tanh", 2, norm="layer", dtype=torch.float64,
                  desc="checkpoint stored as float64 (DoubleStorage) with genuinely double values")

@@ -81,6 +81,13 @@ TEST_CASE("incremental 2-D filter equals the full rfft2/irfft2 over long streams
        4000},
       {"flip2d_L8_D348_gelu_ln_big",
        flip(FftFlag::k2d, Activation::kGelu, WindowOrder::kNewestFirst, WindowPad::kZeros), 60},
+      {"window_2d_bn_L7_D4_oldest_short",
+       flip(FftFlag::k2d, Activation::kElu, WindowOrder::kOldestFirst, WindowPad::kShortHistory,
+            Activation::kIdentity),
+       4000},
+      {"window_2d_ln_L6_D5_newest_short",
+       flip(FftFlag::k2d, Activation::kGelu, WindowOrder::kNewestFirst, WindowPad::kShortHistory),
+       4000},
   };
   for (const auto& c : cases) check_stream(c);
 }
@@ -94,6 +101,10 @@ TEST_CASE("folded 1-D filter equals the full rfft/irfft over long streams", "[st
       {"flip1d_L7_D6_tanh",
        flip(FftFlag::k1d, Activation::kTanh, WindowOrder::kNewestFirst, WindowPad::kFirst,
             Activation::kTanh, 7),
+       4000},
+      {"window_1d_L6_D3_oldest_short",
+       flip(FftFlag::k1d, Activation::kTanh, WindowOrder::kOldestFirst, WindowPad::kShortHistory,
+            Activation::kTanh, 6),
        4000},
   };
   for (const auto& c : cases) check_stream(c);

@@ -1,6 +1,7 @@
 // Zero heap calls from the end of init through a million steps, counted by the interposed
 // allocator (tests/support/allocation_counter.cc), for models whose sizes are powers of two
-// (obs_dim 4, hidden 256), odd (9, 348 = 4*3*29) and prime (7, 17), and for LipsNet's Jacobian.
+// (obs_dim 4, hidden 256), odd (9, 348 = 4*3*29) and prime (7, 17), for short-history windows
+// (both filters) and for LipsNet's Jacobian.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -77,6 +78,10 @@ TEST_CASE("a million FlipNet steps allocate nothing, for every kind of FFT lengt
       "flip2d_L6_D9_selu_bn",
       flip(Activation::kSelu, WindowOrder::kOldestFirst, WindowPad::kZeros, Activation::kSigmoid),
       1000000);
+  check_allocation_free("window_2d_bn_L7_D4_oldest_short",
+                        flip(Activation::kElu, WindowOrder::kOldestFirst, WindowPad::kShortHistory,
+                             Activation::kIdentity),
+                        1000000);
   // obs_dim 348 runs the Bluestein path; fewer steps keep the test short, same code path.
   check_allocation_free("flip2d_L8_D348_gelu_ln_big",
                         flip(Activation::kGelu, WindowOrder::kNewestFirst, WindowPad::kZeros),
@@ -89,6 +94,10 @@ TEST_CASE("a million steps of the 1-D filter, a wide MLP and LipsNet allocate no
                                                WindowOrder::kNewestFirst, WindowPad::kFirst);
   fir.obs_len = 7;
   check_allocation_free("flip1d_L7_D6_tanh", fir, 1000000);
+  auto short_fir = flipnet::testing::flipnet_options(
+      FftFlag::k1d, Activation::kTanh, WindowOrder::kOldestFirst, WindowPad::kShortHistory);
+  short_fir.obs_len = 6;
+  check_allocation_free("window_1d_L6_D3_oldest_short", short_fir, 1000000);
 
   flipnet::tools::ExportOptions mlp;
   mlp.arch = ArchFlag::kMlp;
