@@ -56,10 +56,14 @@ TEST_CASE("whole module: what the runtime does not compute is refused, naming th
 }
 
 TEST_CASE("whole FlipNet module exports as its state dict with --activation gelu does") {
-  ExportOptions o;
+  // Neither file records how its window was filled, so both name it (else a warning says so).
+  ExportOptions window;
+  window.window_order = blob::WindowOrder::kOldestFirst;
+  window.window_pad = blob::WindowPad::kFirst;
+  ExportOptions o = window;
   o.activation = Activation::kGelu;
   const ExportResult from_state_dict = export_torch_fixture("flipnet_state_dict.pt", o);
-  const ExportResult from_module = export_torch_fixture("flipnet_module.pt");
+  const ExportResult from_module = export_torch_fixture("flipnet_module.pt", window);
   CHECK(from_module.warnings.empty());
   CHECK(from_module.spec.source.entry == "whole module (flipnet_torch FlipNet)");
   REQUIRE(from_module.spec.policy.size() == from_state_dict.spec.policy.size());
