@@ -11,6 +11,7 @@ add_executable(test_latency
   test_histogram_bins_and_overflow.cc
   test_counters_see_faults_and_heap_calls.cc
   test_inputs_and_sensor_frames.cc
+  test_reset_markers_start_episodes.cc
   test_svg_is_well_formed.cc
   test_end_to_end_on_small_model.cc
 )
@@ -18,7 +19,8 @@ add_dependencies(test_latency flipnet-latency)
 target_compile_options(test_latency PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_latency PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_LATENCY_COMMAND="${FLIPNET_ON_TARGET_SHELL} $<TARGET_FILE:flipnet-latency>"
-  FLIPNET_LATENCY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  FLIPNET_LATENCY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs"
+  FLIPNET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(test_latency PRIVATE flipnet_latency nlohmann_json::nlohmann_json
   flipnet_catch_main)
 catch_discover_tests(test_latency TEST_PREFIX "latency.")

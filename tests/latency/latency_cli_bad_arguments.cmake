@@ -66,6 +66,11 @@ expect_failure(can_trigger_sent "--trigger 'LK_SteerCmd': not a received message
 expect_failure(can_period "--period-us 50: with --can must be 100 to 10000000 us" ${lk} --can vcan0
   --period-us 50)
 expect_failure(can_interface "--can: .*nosuchcan0" ${lk} --can nosuchcan0 --steps 5)
+file(WRITE "${WORK_DIR}/episodes.csv" "0.1,0.2\n0.1,0.3\n# reset\n0.2,0.1\n")
+expect_failure(can_reset_marker
+  "--input .*episodes.csv:4: '# reset' markers cannot be sent to the ECU with --can" ${lk}
+  --can nosuchcan0 --input "${WORK_DIR}/episodes.csv")
+expect_failure(header_and_no_header "--header excludes --no-header" ${small} --header --no-header)
 expect_failure(unknown_flag "--frobnicate" ${small} --frobnicate)
 foreach(kind json csv svg)
   file(WRITE "${WORK_DIR}/existing.${kind}" "keep me")

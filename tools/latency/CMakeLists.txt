@@ -43,4 +43,4 @@ set_source_files_properties(machine_info.cc PROPERTIES COMPILE_DEFINITIONS
 
 add_executable(flipnet-latency main.cc)
 target_compile_options(flipnet-latency PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet-latency PRIVATE flipnet_latency CLI11::CLI11)
+target_link_libraries(flipnet-latency PRIVATE flipnet_latency flipnet_observation_csv_flags)

@@ -44,19 +44,27 @@ InputRows random_input_rows(const Model& model, size_t count, uint64_t seed) {
   return rows;
 }
 
-InputRows csv_input_rows(const Model& model, const std::string& path) {
+InputRows csv_input_rows(const Model& model, const std::string& path,
+                         const ObservationCsvOptions& options) {
   std::ifstream in(path);
   if (!in) throw ToolError("--input " + path + ": cannot open for reading");
   InputRows rows;
   rows.width = model.obs_dim;
   rows.source = path;
-  ObservationCsv csv(in, path, model.obs_dim);
+  ObservationCsv csv(in, path, model.obs_dim, options);
   std::vector<float> row;
+  std::vector<uint8_t> reset_before;
   while (csv.next(row)) {
     rows.values.insert(rows.values.end(), row.begin(), row.end());
     rows.lines.push_back(csv.line_number());
+    reset_before.push_back(csv.resets_before_row() > 0 ? 1 : 0);
+    if (csv.resets_before_row() > 0) rows.reset_lines.push_back(csv.line_number());
   }
   if (rows.count() == 0) throw ToolError("--input " + path + ": no observation rows");
+  if (!rows.reset_lines.empty()) {
+    reset_before[0] = 1;
+    rows.reset_before = std::move(reset_before);
+  }
   return rows;
 }
 

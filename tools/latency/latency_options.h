@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "tools/replay/observation_csv.h"
+
 namespace flipnet::tools::latency {
 
 // As the user typed them (CLI11 fills this). Sentinels (0, -1, "") mean "not given".
@@ -21,6 +23,7 @@ struct LatencyArguments {
   int64_t peer_timeout_ms = 0, connect_timeout_ms = 0;
   uint64_t seed = 1;
   bool cold_cache = false, force = false, quiet = false;
+  ObservationCsvOptions input_layout;  // --header, --no-header, --index-column
 };
 
 struct LatencyPlan {

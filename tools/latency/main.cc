@@ -23,6 +23,7 @@
 #include "tools/latency/report_json.h"
 #include "tools/latency/report_text.h"
 #include "tools/latency/step_measurement.h"
+#include "tools/replay/observation_csv_flags.h"
 
 namespace {
 
@@ -82,7 +83,13 @@ int run(const latency::LatencyArguments& arguments) {
   }
   const latency::InputRows rows =
       a.input.empty() ? latency::random_input_rows(model, plan.warmup + plan.steps, a.seed)
-                      : latency::csv_input_rows(model, a.input);
+                      : latency::csv_input_rows(model, a.input, a.input_layout);
+  // A reset is the ECU's own business on the bus: the probe cannot start an episode there.
+  if (plan.can_mode() && !rows.reset_lines.empty())
+    throw flipnet::tools::ToolError(
+        "--input " + a.input + ":" + std::to_string(rows.reset_lines.front()) +
+        ": '# reset' markers cannot be sent to the ECU with --can; remove them or split the "
+        "file");
   std::unique_ptr<latency::CacheEvictor> evictor;
   if (a.cold_cache)
     evictor = std::make_unique<latency::CacheEvictor>(
@@ -195,8 +202,11 @@ int main(int argc, char** argv) {
                  "steps run first and not measured (default 1000; with --can obs_len + 16 "
                  "exchanges)");
   app.add_option("--input", a.input,
-                 "observation CSV to step on, cycled (default: seeded random values within the "
-                 "model's input scale)");
+                 "observation CSV to step on, cycled; '# reset' lines start an episode "
+                 "(docs/replay.md; default: seeded random values within the model's input "
+                 "scale)");
+  flipnet::tools::ObservationCsvFlags csv_flags;
+  flipnet::tools::add_observation_csv_flags(app, &csv_flags);
   app.add_option("--seed", a.seed, "seed of the random inputs (default 1)");
   app.add_option("--period-us", a.period_us,
                  "run each step at the next point of an absolute grid of this period, and report "
@@ -225,5 +235,8 @@ int main(int argc, char** argv) {
                  "with --can: how long to wait for the ECU's first answer (default 10000)");
   app.add_flag("--force", a.force, "replace existing --json, --csv and --svg files");
   app.add_flag("--quiet,-q", a.quiet, "print only errors and warnings");
-  return flipnet::tools::run_tool("flipnet-latency", app, argc, argv, [&] { return run(a); });
+  return flipnet::tools::run_tool("flipnet-latency", app, argc, argv, [&] {
+    a.input_layout = csv_flags.options();
+    return run(a);
+  });
 }

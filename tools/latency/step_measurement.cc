@@ -45,6 +45,7 @@ void measure_steps(Policy& policy, const InputRows& rows, const MeasureConfig& c
       lp::start_counting_heap_calls();
     }
     if (measured && show && k % stride == 0) report_progress(*config.progress, k, &excluded);
+    if (rows.starts_episode(i)) policy.reset();  // outside the timed region below
     if (config.evictor != nullptr) config.evictor->evict();
     if (config.period_ns > 0) {
       sleep_until_ns(next_wake);

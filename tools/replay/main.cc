@@ -16,6 +16,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
 #include "tools/replay/observation_csv.h"
+#include "tools/replay/observation_csv_flags.h"
 
 namespace {
 
@@ -28,9 +29,7 @@ struct Options {
   bool force = false;
   bool skip_self_test = false;
   bool quiet = false;
-  bool header = false;
-  bool no_header = false;
-  bool index_column = false;
+  flipnet::tools::ObservationCsvFlags csv;
 };
 
 void write_resets(std::ostream& output, size_t count) {
@@ -77,13 +76,7 @@ int run(const Options& options) {
   }
   std::ostream& output = options.output == "-" ? std::cout : output_file;
 
-  flipnet::tools::ObservationCsvOptions csv_options;
-  using Header = flipnet::tools::ObservationCsvOptions::Header;
-  csv_options.header = options.header      ? Header::kPresent
-                       : options.no_header ? Header::kAbsent
-                                           : Header::kDetect;
-  csv_options.index_column = options.index_column;
-  flipnet::tools::ObservationCsv rows(*input, input_name, model.obs_dim, csv_options);
+  flipnet::tools::ObservationCsv rows(*input, input_name, model.obs_dim, options.csv.options());
   std::vector<float> observation;
   std::vector<float> action(model.action_dim);
   std::vector<double> step_us;
@@ -156,13 +149,7 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--output,-o", options.output, "Action CSV to write ('-' = stdout)");
   app.add_flag("--force", options.force, "Overwrite an existing output file");
-  auto* header = app.add_flag("--header", options.header,
-                              "The first non-comment line is a header row (default: when it "
-                              "holds names and no numbers)");
-  app.add_flag("--no-header", options.no_header, "The first non-comment line is data")
-      ->excludes(header);
-  app.add_flag("--index-column", options.index_column,
-               "The first field of every line is an index (pandas' to_csv default), not read");
+  flipnet::tools::add_observation_csv_flags(app, &options.csv);
   app.add_flag("--skip-self-test", options.skip_self_test,
                "Do not run the blob's self-test at load");
   app.add_flag("--quiet,-q", options.quiet, "No summary on stderr");
