@@ -29,6 +29,7 @@ function(flipnet_fuzz_seeds target)
 endfunction()
 
 set(torch_zips ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/*.pt
+    ${PROJECT_SOURCE_DIR}/tests/export/fixtures/torch/*.pt ${PROJECT_SOURCE_DIR}/tests/export/fixtures/torch/*.pkl
     ${PROJECT_SOURCE_DIR}/tests/golden/cases/*.pt ${PROJECT_SOURCE_DIR}/models/*.pt
     ${fuzz_third_party}/gops/*.pkl ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/*.pkl)
 flipnet_fuzz_seeds(blob ${PROJECT_SOURCE_DIR}/models/*.flip)
@@ -57,11 +58,13 @@ endif()
 flipnet_fuzz_seeds(torch-zip ${torch_zips})
 flipnet_fuzz_seeds(safetensors ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/*.safetensors)
 flipnet_fuzz_seeds(gops-config ${fuzz_third_party}/gops/*/config.json
-                   ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/config.json)
+                   ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/gops_run_multi/config.json
+                   ${PROJECT_SOURCE_DIR}/tests/export/fixtures/torch/*/config.json)
 flipnet_fuzz_seeds(dbc ${fuzz_third_party}/dbc/*.dbc ${PROJECT_SOURCE_DIR}/tests/dbc/fixtures/*.dbc
                    ${PROJECT_SOURCE_DIR}/models/*.dbc)
 flipnet_fuzz_seeds(observation-csv ${PROJECT_SOURCE_DIR}/models/*observations.csv
-                   ${PROJECT_SOURCE_DIR}/tests/golden/cases/*observations.csv)
+                   ${PROJECT_SOURCE_DIR}/tests/golden/cases/*observations.csv
+                   ${PROJECT_SOURCE_DIR}/tests/tools/fixtures/*)
 flipnet_fuzz_seeds(can-frame ${fuzz_sources}/seeds/can-frame/*)
 # The unpickler's seeds are the data.pkl streams inside the torch zips (CMake reads zips;
 # a fixture with a bad CRC only warns).
