@@ -266,7 +266,11 @@ def scenario_open_loop(args):
     check(len(expected) == len(rows), "flipnet-replay gave %d actions for %d rows"
           % (len(expected), len(rows)))
 
-    ecu = Ecu(args, "open_loop", ["--trigger", "LK_Sensors", "--period-us", "300000"])
+    # The subject is the numbers, not the timing: the deadline is the whole trigger timeout and
+    # the miss limit out of reach, so a guest stall (a 46 ms cycle seen on a quiet host) cannot turn
+    # a step into a safe action; the default deadline (half the 50 ms cycle) could.
+    ecu = Ecu(args, "open_loop", ["--trigger", "LK_Sensors", "--period-us", "1000000",
+                                  "--deadline-us", "1000000", "--miss-limit", "100000"])
     peer = Peer(args.iface)
     # The first timeout cycle's status frame says the ECU is up and listening.
     peer.listen(0.0)
@@ -306,7 +310,7 @@ def scenario_open_loop(args):
           "the action frames' E2E counter steps by 1")
     if summary:
         check(summary["frames"]["e2e_rejected"] == 0 and summary["deadline_misses"] == 0,
-              "no E2E rejection, no deadline miss")
+              "no E2E rejection, no deadline miss (1 s deadline)")
         check(summary["cycles_in_state"]["RUN"] == len(rows) - obs_len + 1,
               "RUN cycles %d" % summary["cycles_in_state"]["RUN"])
 
