@@ -48,8 +48,10 @@ endif()
 if(FLIPNET_SANITIZE)
   # No vptr check: it needs RTTI for every polymorphic type, and the runtime and the port are
   # built without it (-fno-rtti), so a tool deriving from their interfaces would not link.
+  # -O1 -g1 replace the build type's -O2 -g: -O1 keeps every checked operation, line tables are all
+  # a report needs, and the instrumented tree builds in a fraction of the time (docs/hardening.md).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+                      -fno-sanitize-recover=all -O1 -g1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 

@@ -2,8 +2,13 @@
 # data and bss; an archive's row is the sum over its objects (`size -t`). Variables: SIZE,
 # OUTPUT, TARGET_NAME, COMPILER, STATIC_FIRMWARE, FILES ("|"-separated).
 string(REPLACE "|" ";" FILES "${FILES}")
+# GCC's full version; clang knows only -dumpversion, which is already the full one.
 execute_process(COMMAND ${COMPILER} -dumpfullversion OUTPUT_VARIABLE version
-  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  RESULT_VARIABLE rc ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0)
+  execute_process(COMMAND ${COMPILER} -dumpversion OUTPUT_VARIABLE version
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
 get_filename_component(compiler_name "${COMPILER}" NAME)
 set(report "Size report for ${TARGET_NAME} (${compiler_name} ${version}, RelWithDebInfo")
 if(STATIC_FIRMWARE)

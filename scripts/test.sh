@@ -36,7 +36,8 @@ stage_done() {
 trap 'printf "test.sh: %s\n" "${stages[@]}"' EXIT
 
 setup_args=()
-[ "$hardening" = 1 ] && setup_args+=(--hardening)
+# The hardening tools include clang-14 and its sanitizer runtimes, which the sanitizer stage uses.
+if [ "$hardening" = 1 ] || [ "$sanitize" = 1 ]; then setup_args+=(--hardening); fi
 "$root/scripts/setup.sh" "${setup_args[@]}"
 stage_done setup
 # setup.sh installed the CAN bench (User-Mode Linux): from here a HIL test that cannot boot it
@@ -66,10 +67,10 @@ if [ "$targets" = 1 ]; then
   fi
 fi
 if [ "$sanitize" = 1 ]; then
-  # GCC's -Wmaybe-uninitialized misfires inside libstdc++ under the sanitizers: no -Werror here.
-  FLIPNET_BUILD_DIR=$build-sanitize "$root/scripts/build.sh" -DFLIPNET_SANITIZE=ON \
-    -DFLIPNET_BUILD_TESTS=ON
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$build-sanitize" --output-on-failure -j "$(nproc)" -E '^style\.'
+  # The host-sanitize preset: clang-14 with ASan + UBSan, in build-sanitize/ (docs/hardening.md).
+  cd "$root"
+  cmake --preset host-sanitize > /dev/null
+  cmake --build --preset host-sanitize -j "$(nproc)"
+  ctest --preset host-sanitize -j "$(nproc)"
   stage_done "ASan + UBSan build and tests"
 fi

@@ -89,18 +89,24 @@ TEST_CASE("allocations inside the measured steps are counted as heap calls", "[c
 }
 
 TEST_CASE("the heap counter counts calls only when it is on", "[counters]") {
+  // Called through volatile pointers: compilers may drop an allocation whose pointer goes
+  // nowhere (clang does, new/delete and realloc/free pairs included).
   void* (*volatile allocator)(size_t) = std::malloc;
+  void* (*volatile reallocator)(void*, size_t) = std::realloc;
+  void (*volatile deallocator)(void*) = std::free;
+  void* (*volatile array_new)(size_t) = ::operator new[];
+  void (*volatile array_delete)(void*) = ::operator delete[];
   lp::start_counting_heap_calls();
   void* p = allocator(100);
-  void* q = std::realloc(p, 200);
-  std::free(q);
-  char* text = new char[10];
-  delete[] text;
+  void* q = reallocator(p, 200);
+  deallocator(q);
+  void* text = array_new(10);
+  array_delete(text);
   const lp::HeapCallCount counted = lp::stop_counting_heap_calls();
   CHECK(counted.allocations >= 3);  // malloc, realloc, new[]
   CHECK(counted.frees >= 2);        // free, delete[]
   void* after = allocator(100);
-  std::free(after);
+  deallocator(after);
   const lp::HeapCallCount later = lp::heap_calls_so_far();
   CHECK(later.allocations == counted.allocations);
   CHECK(later.frees == counted.frees);

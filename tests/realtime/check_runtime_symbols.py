@@ -10,7 +10,8 @@ libraries given), per object file.
                      .gcc_except_table (no landing pads: no try, catch or unwind cleanups;
                      32-bit Arm keeps them in .ARM.extab with the unwind data, not checked).
 Exit status 1 when a symbol (or section) breaks the rule; each is printed with its object.
-With --sanitized the sanitizers' own entry points (__asan_*, __ubsan_*) are allowed too.
+With --sanitized the sanitizers' own entry points (__asan_*, __ubsan_*) are allowed too, and
+the type_info vtable that clang's -fsanitize=function checks indirect calls against.
 Usage: check_runtime_symbols.py --nm NM [--objdump OBJDUMP] [--sanitized] --rule os|exceptions
        LIB.a|OBJ.o..."""
 import argparse
@@ -24,8 +25,9 @@ MATH = re.compile(
     r"tan|sincos|asin|acos|atan|atan2|floor|ceil|round|lround|llround|trunc|rint|lrint|nearbyint|"
     r"fabs|fmod|remainder|ldexp|frexp|modf|copysign|fmin|fmax|fma|nan)[fl]?")
 # libc functions that only read or write the memory they are given.
-MEMORY = {"memcpy", "memmove", "memset", "memcmp", "memchr", "strcmp", "strncmp", "strlen",
-          "strnlen", "strchr"}
+# bcmp is memcmp for equality only: clang calls it for `memcmp(...) == 0`.
+MEMORY = {"memcpy", "memmove", "memset", "memcmp", "bcmp", "memchr", "strcmp", "strncmp",
+          "strlen", "strnlen", "strchr"}
 # Compiler and linker helpers: the GOT; libgcc's CPUID cache (x86, __builtin_cpu_supports); the
 # ARM EABI's division, conversion and mem* helpers; AArch64's outline atomics (LSE or LL/SC,
 # lock-free); libgcc's integer helpers (__divdi3, __popcountdi2, ...).
@@ -35,8 +37,10 @@ HELPERS = re.compile(r"_GLOBAL_OFFSET_TABLE_|__cpu_indicator_init|__cpu_model|__
 # Debug builds only (no NDEBUG): assert() in Eigen's headers. A failed assert is a bug's stop;
 # release builds (RelWithDebInfo, Release) reference none.
 DEBUG_ONLY = {"__assert_fail"}
-# With --sanitized (FLIPNET_SANITIZE builds): the sanitizers' instrumentation entry points.
-SANITIZER = re.compile(r"__(asan|ubsan|sanitizer|lsan)_\w+")
+# With --sanitized (FLIPNET_SANITIZE builds): the sanitizers' instrumentation entry points, and
+# the type_info vtable clang's -fsanitize=function compares an indirect callee's type against.
+SANITIZER = re.compile(r"__(asan|ubsan|sanitizer|lsan)_\w+|"
+                       r"vtable for __cxxabiv1::__function_type_info")
 # Allowed in one object only: (object file pattern, symbols, why).
 SCOPED = [
     (r"status\.cc\.o(bj)?", {"snprintf"},
@@ -124,7 +128,9 @@ def main():
         if args.rule == "os":
             reason = os_verdict(obj, name, args.sanitized)
         else:
-            reason = "an exception or RTTI symbol" if EXCEPTIONS.search(name) else None
+            sanitizer_own = args.sanitized and SANITIZER.fullmatch(name)
+            exceptional = EXCEPTIONS.search(name) and not sanitizer_own
+            reason = "an exception or RTTI symbol" if exceptional else None
         if reason:
             failures.append(f"{obj}: {name}: {reason}")
     if args.rule == "exceptions" and args.objdump:

@@ -36,7 +36,7 @@ if(FLIPNET_NATIVE)
   set(latency_target native)
 endif()
 if(FLIPNET_SANITIZE)
-  set(latency_flags "${latency_flags} -fsanitize=address,undefined")
+  set(latency_flags "${latency_flags} -fsanitize=address,undefined -O1 -g1")
 endif()
 set_source_files_properties(machine_info.cc PROPERTIES COMPILE_DEFINITIONS
   "FLIPNET_LATENCY_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";FLIPNET_LATENCY_CXX_FLAGS=\"${latency_flags}\";FLIPNET_LATENCY_TARGET=\"${latency_target}\"")

@@ -87,10 +87,11 @@ class ModuleWalker {
       if (key->kind != Kind::kString)
         throw ToolError(where_ + ": " + shown + " has a " + field + " name that is not a str");
       if (value->kind == Kind::kNone) continue;  // register_buffer(name, None), bias=False
+      const std::string& key_text = key->text;   // C++17 lambdas cannot capture a binding
       const bool not_persistent =
           skipped != nullptr &&
           std::any_of(skipped->items.begin(), skipped->items.end(), [&](const PickleValue* s) {
-            return s->kind == Kind::kString && s->text == key->text;
+            return s->kind == Kind::kString && s->text == key_text;
           });
       if (not_persistent) continue;
       const std::string name = path.empty() ? key->text : path + "." + key->text;
