@@ -5,9 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "runtime/blob_view.h"
-#include "runtime/model.h"
-#include "runtime/policy.h"
+#include "tests/support/opened_policy.h"
 #include "tools/export/aligned_bytes.h"
 #include "tools/export/reference_policy.h"
 
@@ -37,13 +35,9 @@ void check_actions_match_pytorch(const ExportResult& r, const std::string& expec
   INFO(expected_name);
   const nlohmann::json& expected = expected_json().at(expected_name);
   AlignedBytes bytes(r.blob);
-  BlobView view;
-  REQUIRE(BlobView::open(bytes.span(), &view).ok());
-  Model model;
-  REQUIRE(prepare_model(view, &model).ok());
-  AlignedBytes arena(Policy::arena_bytes(model));
-  Policy policy;
-  REQUIRE(policy.init(model, arena.mutable_span()).ok());
+  flipnet::testing::OpenedPolicy opened;
+  REQUIRE(opened.open(bytes.span()));
+  Policy& policy = opened.policy;
   REQUIRE(r.spec.obs_len == 1);  // each observation stands alone
   const auto& observations = expected.at("observations");
   const auto& actions = expected.at("actions");
