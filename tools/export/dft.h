@@ -1,6 +1,6 @@
-// Direct (O(n^2)) discrete Fourier transforms in double, written for clarity, not speed: the
-// exporter's reference and precomputation never run in a control loop. Angles are reduced
-// modulo n in integers before the sine/cosine, so large index products lose nothing.
+// Direct (O(n^2) per axis) discrete Fourier transforms in double, written for clarity, not
+// speed: the exporter's reference and precomputation never run in a control loop. Angles are
+// reduced modulo n in integers before the sine/cosine, so large index products lose nothing.
 #pragma once
 
 #include <complex>
