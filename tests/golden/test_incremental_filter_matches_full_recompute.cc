@@ -1,13 +1,14 @@
 // The runtime's incremental 2-D filter (a ring of row spectra against the precomputed G) and its
 // folded 1-D FIR against the exporter's plain reference, which rebuilds the whole window and
 // runs the full rfft2/irfft2 (or rfft/irfft) by direct DFT in double at every step, over long
-// random streams with resets in the middle.
+// random streams (a tenth as long under an emulator: stream_steps.h) with a reset in the middle.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "golden_case.h"
+#include "stream_steps.h"
 #include "tools/export/reference_policy.h"
 
 using flipnet::blob::Activation;
@@ -43,8 +44,11 @@ void check_stream(const StreamCase& sc) {
   std::vector<float> obs(d), action(a);
   std::vector<double> obs64(d);
   double worst = 0.0;
-  for (int t = 0; t < sc.steps; ++t) {
-    if (t == sc.steps / 2) {  // a reset must forget the whole history, padding included
+  const int steps =
+      static_cast<int>(flipnet::testing::stream_steps(static_cast<uint64_t>(sc.steps)));
+  INFO(steps << " steps");
+  for (int t = 0; t < steps; ++t) {
+    if (t == steps / 2) {  // a reset must forget the whole history, padding included
       c->opened.policy.reset();
       reference.reset();
     }

@@ -1,13 +1,15 @@
-// Zero heap calls from the end of init through a million steps, counted by the interposed
-// allocator (tests/support/allocation_counter.cc), for models whose sizes are powers of two
-// (obs_dim 4, hidden 256), odd (9, 348 = 4*3*29) and prime (7, 17), for short-history windows
-// (both filters) and for LipsNet's Jacobian.
+// Zero heap calls from the end of init through a million steps (a tenth under an emulator,
+// stream_steps.h) with a reset every tenth of the stream, counted by the interposed allocator
+// (tests/support/allocation_counter.cc), for models whose sizes are powers of two (obs_dim 4,
+// hidden 256), odd (9, 348 = 4*3*29) and prime (7, 17), for short-history windows (both
+// filters) and for LipsNet's Jacobian.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "golden_case.h"
+#include "stream_steps.h"
 #include "tests/support/allocation_counter.h"
 
 using flipnet::blob::Activation;
@@ -19,8 +21,9 @@ using flipnet::tools::FftFlag;
 namespace {
 
 void check_allocation_free(const char* name, const flipnet::tools::ExportOptions& options,
-                           uint64_t steps) {
-  INFO("case " << name);
+                           uint64_t native_steps) {
+  const uint64_t steps = flipnet::testing::stream_steps(native_steps);
+  INFO("case " << name << ", " << steps << " steps");
   auto c = flipnet::testing::run_golden_case(name, options);
   REQUIRE(c != nullptr);
   const uint32_t d = c->opened.model.obs_dim, a = c->opened.model.action_dim;
@@ -34,7 +37,7 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
 
   flipnet::testing::AllocationCounter counter;
   for (uint64_t t = 0; t < steps; ++t) {
-    if (t % 100000 == 99999) c->opened.policy.reset();
+    if (t % (steps / 10) == steps / 10 - 1) c->opened.policy.reset();
     const float* obs = rows.data() + (t % 257) * d;
     failures += c->opened.policy.step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
     checksum += action[0];
