@@ -11,22 +11,30 @@ subprocess. Scenarios (each one CTest entry, docs/ecu.md "HIL tests"):
              flipnet-replay's on the same quantized stream, step for step; WARMUP sends the safe
              action until the window is full; every action frame passes the peer's E2E check
   silence    sensors stop: the safe action within stale-ms plus one period (plus the run's own
-             longest wake-up and cycle), RUN again after
+             longest wake-up and cycle), RUN again after; repeated (at most 5 times) while a
+             guest stall had the ECU out of RUN when the sensors went silent
   e2e        corrupted and repeated frames are ignored and counted, RUN throughout; a streak of
              --e2e-fault-limit rejections is a fault (DEGRADED), then RUN again
   e2e_triggered  the same with --trigger: a rejected trigger frame starts no cycle
   flood      cangen at full rate on other ids, between a run without it before and one after:
-             the median wake latency and cycle time within the baseline's p99, RUN throughout,
-             no foreign frame in the ECU's socket, no page fault in the loop after warm-up; the
-             tails (p99, misses, skipped periods) are printed, not judged
+             more flood frames than the runs without it had frames of any id (the flood run
+             repeated, at most 3 times, until it is so), the median wake latency and cycle time
+             within the baseline's p99, RUN throughout, no foreign frame in the ECU's socket, no
+             page fault in the loop after warm-up; the tails (p99, misses, skipped periods) and
+             the frame rates are printed, not judged
   link       the interface down and up: DEGRADED while down, RUN again after
   sigterm    SIGTERM: the ECU's last frame on the bus is the (fixed) safe action
+Where timing is not the subject, stale limits, deadlines, trigger timeouts and miss limits lie
+far above the whole-guest stalls of a shared host (up to 1.5 s seen), and waits for an eventual
+condition (the first status frame, RUN again) last EVENTUALLY_S, ending as soon as it holds.
 Exit 0 when every check of the scenario holds; each failed check is printed.
 """
 import argparse
 import json
 import os
 import signal
+import socket
+import struct
 import subprocess
 import sys
 import time
@@ -44,7 +52,20 @@ HEADING = (40, 16, 0.001)  # HeadingError 40|16@1- (0.001,0) deg
 STEER = (24, 16, 0.0001)  # SteerRequest 24|16@1- (0.0001,0)
 STATES = {0: "INIT", 1: "WARMUP", 2: "RUN", 3: "DEGRADED"}
 PERIOD_S = 0.010
-STALE_MS = 50
+# The guest stalls as a whole, from tens of ms up to about 1.5 s, on a shared host (the
+# hypervisor's steal on UML's ptrace-heavy scheduling; neighbours' load). Where timing is not the
+# subject the limits lie far above that: an input must be older than 10 s to be stale.
+FUNCTIONAL_STALE_MS = 10000
+# The silence scenario's limit: staleness is its subject, judged against the same run's stalls;
+# at 50 ms, stalls of 46 ms (seen on a quiet host) had the ECU out of RUN before the silence.
+SILENCE_STALE_MS = 200
+# How long an eventual condition (the first status frame, RUN, RUN again, DEGRADED after the
+# stimulus) may take: ended as soon as it holds, so only a failure waits it out.
+EVENTUALLY_S = 30.0
+# What the guest's timing alone makes the ECU report (docs/ecu.md, "States"): a late cycle, an
+# input aged by a stall, a trigger that came after the timeout.
+TIMING_FAULTS = {"stale input", "deadline missed", "deadline misses in a row",
+                 "no trigger frame in the period"}
 
 failures = []
 
@@ -158,7 +179,7 @@ class Peer:
         while time.monotonic() < end:
             self.poll(max(0.0, end - time.monotonic()))
 
-    def wait_for_ecu(self, timeout=10.0):
+    def wait_for_ecu(self, timeout=EVENTUALLY_S):
         """Until the first status frame: the ECU's socket is open, so it sees every frame sent
         from now on (a receiver that joins mid-stream rightly rejects its first E2E frame)."""
         end = time.monotonic() + timeout
@@ -166,7 +187,12 @@ class Peer:
             self.poll(0.1)
         check(self.state is not None, "the ECU's status frames are on the bus")
 
-    def exchange(self, lateral, heading, timeout=2.0, **kwargs):
+    def drain(self):
+        """Reads what is queued on our socket until nothing more comes (the ECU has exited)."""
+        while self.poll(0.2) is not None:
+            pass
+
+    def exchange(self, lateral, heading, timeout=EVENTUALLY_S, **kwargs):
         """Sends one observation, returns (steer, state) of the cycle that answers it."""
         self.send(lateral, heading, **kwargs)
         steer = None
@@ -224,17 +250,16 @@ def transitions(summary):
     return [(t["from"], t["to"]) for t in summary["transitions"]] if summary else []
 
 
-def periodic(extra=(), stale_ms=STALE_MS):
+def periodic(extra=(), stale_ms=FUNCTIONAL_STALE_MS):
     """A 10 ms loop whose deadline is the whole period and whose miss limit is out of reach: the
     functional scenarios must not turn on how a loaded host schedules UML (flood checks timing)."""
     return ["--period-us", "10000", "--deadline-us", "10000", "--miss-limit", "100000",
             "--stale-ms", str(stale_ms), "--rt-priority", "80"] + list(extra)
 
 
-# Where staleness is not the subject, the stale limit lies far above the guest's stalls: under a
-# load average of 7.8, a stall aged the inputs past 50 ms during the E2E streak, which then
-# showed as stale input instead of E2E failure.
-FUNCTIONAL_STALE_MS = 200
+def degraded_faults(summary):
+    """The faults of every transition into DEGRADED, one list per transition."""
+    return [t["faults"] for t in summary["transitions"] if t["to"] == "DEGRADED"] if summary else []
 
 
 def stop_while_driving(ecu, peer, sig=signal.SIGTERM):
@@ -244,7 +269,7 @@ def stop_while_driving(ecu, peer, sig=signal.SIGTERM):
     while ecu.process.poll() is None and time.monotonic() < end:
         peer.drive(0.05)
     code, summary = ecu.stop()
-    peer.listen(0.2)  # the frames sent at shutdown, still queued on the peer's socket
+    peer.drain()  # the frames sent at shutdown, still queued on the peer's socket
     return code, summary
 
 
@@ -266,22 +291,27 @@ def scenario_open_loop(args):
     check(len(expected) == len(rows), "flipnet-replay gave %d actions for %d rows"
           % (len(expected), len(rows)))
 
-    # The subject is the numbers, not the timing: the deadline is the whole trigger timeout and
-    # the miss limit out of reach, so a guest stall (a 46 ms cycle seen on a quiet host) cannot turn
-    # a step into a safe action; the default deadline (half the 50 ms cycle) could.
-    ecu = Ecu(args, "open_loop", ["--trigger", "LK_Sensors", "--period-us", "1000000",
-                                  "--deadline-us", "1000000", "--miss-limit", "100000"])
+    # The subject is the numbers, not the timing: the trigger timeout and the deadline are 5 s,
+    # the stale limit 10 s and the miss limit out of reach, so no guest stall (46 ms on a quiet
+    # host missed the default 25 ms deadline; up to 1.5 s seen) turns a step into a safe action,
+    # a timeout cycle or a stale input (the blob's own limit is 150 ms).
+    ecu = Ecu(args, "open_loop", ["--trigger", "LK_Sensors", "--period-us", "5000000",
+                                  "--deadline-us", "5000000", "--miss-limit", "100000",
+                                  "--stale-ms", str(FUNCTIONAL_STALE_MS)])
     peer = Peer(args.iface)
     # The first timeout cycle's status frame says the ECU is up and listening.
     peer.listen(0.0)
     start = time.monotonic()
-    while peer.state is None and time.monotonic() - start < 10:
+    while peer.state is None and time.monotonic() - start < EVENTUALLY_S:
         peer.poll(0.5)
     check(peer.state == "INIT", "the ECU reports INIT before the first sensor frame")
     got = []
     for lateral, heading in rows:
         steer, state = peer.exchange(lateral, heading)
         got.append((steer, state))
+        if steer is None and ecu.process.poll() is not None:
+            break  # the ECU is gone: every step from here on differs
+    got += [(None, None)] * (len(rows) - len(got))
     code, summary = ecu.stop()
     check(code == 0, "flipnet-ecu exit status %s" % code)
     obs_len = 16
@@ -310,7 +340,7 @@ def scenario_open_loop(args):
           "the action frames' E2E counter steps by 1")
     if summary:
         check(summary["frames"]["e2e_rejected"] == 0 and summary["deadline_misses"] == 0,
-              "no E2E rejection, no deadline miss (1 s deadline)")
+              "no E2E rejection, no deadline miss (5 s deadline)")
         check(summary["cycles_in_state"]["RUN"] == len(rows) - obs_len + 1,
               "RUN cycles %d" % summary["cycles_in_state"]["RUN"])
 
@@ -325,33 +355,67 @@ def last_frame_stamp(bus):
         stamp = msg.timestamp
 
 
-def scenario_silence(args):
-    ecu = Ecu(args, "silence", periodic())
-    peer = Peer(args.iface)
-    peer.wait_for_ecu()
-    reached, *_ = peer.drive(5.0, until="RUN")
-    check(reached, "RUN within 5 s of sensor frames")
+SILENCE_ATTEMPTS = 5
+
+
+def silence_attempt(args, peer):
+    """RUN, 0.5 s of sensor frames, then none until a DEGRADED status frame (or EVENTUALLY_S).
+    Returns the kernel stamp of our last sensor frame and the policy's last action before."""
     # Our own sensor frames, looped back with the kernel's stamp: the same clock as the ECU's
-    # frames, so the delay below has no Python scheduling in it. Opened now, so that its queue
+    # frames, so the delay judged has no Python scheduling in it. Opened now, so that its queue
     # holds the last 0.5 s only.
     echo = can.Bus(interface="socketcan", channel=args.iface,
                    can_filters=[{"can_id": SENSORS_ID, "can_mask": 0x7FF}])
     peer.drive(0.5)
     policy_steer = peer.steer
-    safe_at = None
-    end = time.monotonic() + 1.0
-    while time.monotonic() < end and safe_at is None:
-        if peer.poll(0.1) == "status" and peer.state == "DEGRADED":
-            safe_at = peer.steer_frames[-1][0]
-            check(peer.steer_frames[-1][1] == 0.0, "the DEGRADED cycle sends the safe action 0")
-    check(safe_at is not None, "DEGRADED after the sensors went silent")
+    seen = len(peer.status_frames)
+    end = time.monotonic() + EVENTUALLY_S
+    while time.monotonic() < end and all(state != "DEGRADED"
+                                         for _, state, _ in peer.status_frames[seen:]):
+        peer.poll(0.1)
     last_sent = last_frame_stamp(echo)
     echo.shutdown()
+    return last_sent, policy_steer
+
+
+def scenario_silence(args):
+    ecu = Ecu(args, "silence", periodic(stale_ms=SILENCE_STALE_MS))
+    peer = Peer(args.iface)
+    peer.wait_for_ecu()
+    stale_s = SILENCE_STALE_MS / 1000
+    # The delay is judged only from a silence that began in RUN: a guest stall longer than the
+    # stale limit just before it would have the ECU DEGRADED already (for that stale input),
+    # and says nothing about the silence. Then the silence is repeated, at most
+    # SILENCE_ATTEMPTS times; a loop that is never in RUN after the last frame fails below.
+    for attempt in range(1, SILENCE_ATTEMPTS + 1):
+        reached, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+        if not reached:
+            break
+        last_sent, policy_steer = silence_attempt(args, peer)
+        after = [f for f in peer.status_frames if last_sent is not None and f[0] > last_sent]
+        if not after or after[0][1] == "RUN":
+            break
+        print("silence %d: the first cycle after the last sensor frame was %s, not RUN (a guest "
+              "stall before the silence); again" % (attempt, after[0][1]), flush=True)
+    check(reached, "RUN within %.0f s of sensor frames" % EVENTUALLY_S)
+    if not reached:
+        ecu.stop()
+        return
     check(last_sent is not None, "our own sensor frames came back with their kernel stamps")
     check(policy_steer not in (None, 0.0), "the policy's action before was not the safe one (%s)"
           % policy_steer)
+    check(bool(after) and after[0][1] == "RUN", "RUN in the first cycle after the last sensor "
+          "frame (silence %d of at most %d)" % (attempt, SILENCE_ATTEMPTS))
+    degraded = next((f for f in after if f[1] == "DEGRADED"), None)
+    check(degraded is not None, "DEGRADED after the sensors went silent")
+    safe_at = None
+    if degraded is not None:
+        # The cycle's action frame goes out just before its status frame.
+        action = [f for f in peer.steer_frames if f[0] <= degraded[0]][-1]
+        safe_at = action[0]
+        check(action[1] == 0.0, "the DEGRADED cycle sends the safe action 0 (got %s)" % action[1])
     resumed_at = time.monotonic()
-    back, *_ = peer.drive(3.0, until="RUN")
+    back, *_ = peer.drive(EVENTUALLY_S, until="RUN")
     check(back, "RUN again %.2f s after the sensors resumed" % (time.monotonic() - resumed_at))
     code, summary = ecu.stop()
     check(code == 0, "flipnet-ecu exit status %s" % code)
@@ -363,19 +427,29 @@ def scenario_silence(args):
         delay = safe_at - last_sent
         wake_s = summary["wake_latency"]["max_us"] * 1e-6
         cycle_s = summary["cycle"]["max_us"] * 1e-6
-        bound = STALE_MS / 1000 + PERIOD_S + wake_s + cycle_s + 0.002
-        check(delay >= STALE_MS / 1000 - 0.002, "not before stale-ms (%.1f ms after the last "
-              "sensor frame, kernel stamps both)" % (delay * 1e3))
+        bound = stale_s + PERIOD_S + wake_s + cycle_s + 0.002
+        check(delay >= stale_s - 0.002, "not before stale-ms (%.1f ms after the last sensor "
+              "frame, kernel stamps both)" % (delay * 1e3))
         check(delay <= bound, "safe action %.1f ms after the last sensor frame <= stale-ms %d + "
               "period %.0f + this run's longest wake-up %.1f and cycle %.1f + 2 ms = %.1f ms"
-              % (delay * 1e3, STALE_MS, PERIOD_S * 1e3, wake_s * 1e3, cycle_s * 1e3,
+              % (delay * 1e3, SILENCE_STALE_MS, PERIOD_S * 1e3, wake_s * 1e3, cycle_s * 1e3,
                  bound * 1e3))
-    moves = transitions(summary)
-    check(("RUN", "DEGRADED") in moves and ("DEGRADED", "RUN") in moves,
-          "state history %s" % moves)
-    if summary:
-        kinds = [t["faults"] for t in summary["transitions"] if t["to"] == "DEGRADED"]
-        check(any("stale input" in f for f in kinds), "DEGRADED for stale input: %s" % kinds)
+    if summary and degraded is not None:
+        # The silence's transition is the one of the DEGRADED status frame's cycle (its alive
+        # counter is the cycle number, modulo 256).
+        alive = degraded[2][1]
+        moves = summary["transitions"]
+        mine = [t for t in moves if t["to"] == "DEGRADED" and t["cycle"] % 256 == alive]
+        check(len(mine) == 1 and mine[0]["from"] == "RUN" and "stale input" in mine[0]["faults"],
+              "the silence's transition (cycle %s): RUN -> DEGRADED for stale input: %s"
+              % ([t["cycle"] for t in mine], [(t["from"], t["faults"]) for t in mine]))
+        check(bool(mine) and any(t["from"] == "DEGRADED" and t["to"] == "RUN" and
+                                 t["cycle"] > mine[0]["cycle"] for t in moves),
+              "RUN again after it: %s" % transitions(summary))
+        faults = degraded_faults(summary)
+        check(all(set(f) <= TIMING_FAULTS for f in faults),
+              "every DEGRADED for a timing fault (the silence, or a guest stall past stale-ms): "
+              "%s" % faults)
 
 
 def scenario_e2e(args, triggered=False):
@@ -383,14 +457,16 @@ def scenario_e2e(args, triggered=False):
     # Triggered: a rejected trigger frame starts no cycle; the timeout (10 sensor periods) is
     # what a lost trigger costs, one safe action, never the state. A timeout cycle is not
     # fault-free: at 30 ms, the peer's own gaps under load kept the ECU from recovering for 3 s.
+    # Both: the 10 s stale limit and the unreachable miss limit leave the E2E check the only
+    # fault a guest stall cannot cause (at 200 ms, stalls of up to 1.5 s could).
     timing = ["--trigger", "LK_Sensors", "--period-us", "100000", "--deadline-us", "10000",
               "--miss-limit", "100000", "--stale-ms", str(FUNCTIONAL_STALE_MS),
-              "--rt-priority", "80"] if triggered else periodic(stale_ms=FUNCTIONAL_STALE_MS)
+              "--rt-priority", "80"] if triggered else periodic()
     ecu = Ecu(args, name, timing)
     peer = Peer(args.iface)
     peer.wait_for_ecu()
-    reached, *_ = peer.drive(5.0, until="RUN")
-    check(reached, "RUN within 5 s")
+    reached, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(reached, "RUN within %.0f s" % EVENTUALLY_S)
     _, sent, corrupted, repeated = peer.drive(3.0, corrupt_every=10, repeat_every=25)
     peer.drive(0.1)
     moves_before_streak = len(peer.status_frames)
@@ -399,19 +475,23 @@ def scenario_e2e(args, triggered=False):
         peer.send(0.2, 1.0, corrupt=True)
         peer.listen(PERIOD_S)
     # Triggered, the fault shows at the next timeout cycle, up to one timeout later.
-    end = time.monotonic() + 0.5
+    end = time.monotonic() + EVENTUALLY_S
     while peer.state != "DEGRADED" and time.monotonic() < end:
         peer.poll(0.05)
     streak_degraded = any(state == "DEGRADED" for _, state, _ in peer.status_frames[moves_before_streak:])
     check(streak_degraded, "4 corrupted frames in a row: DEGRADED")
-    back, *_ = peer.drive(10.0, until="RUN")
-    check(back, "RUN again after good frames")
+    resumed_at = time.monotonic()
+    back, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(back, "RUN again %.2f s after good frames" % (time.monotonic() - resumed_at))
     peer.drive(0.1)
     code, summary = stop_while_driving(ecu, peer)
     check(peer.send_failures == 0, "every sensor frame was sent (%d failures)" % peer.send_failures)
     check(code == 0, "flipnet-ecu exit status %s" % code)
     rejected = summary["frames"]["e2e_rejected"] if summary else -1
+    drops = summary["frames"]["kernel_rx_drops"] if summary else -1
     expected = p05_rejections(peer.sent_log, SENSORS_MAX_DELTA)
+    # The count is exact only for the frames the ECU's socket got: a kernel drop is counted.
+    check(drops == 0, "no kernel drop on the ECU's socket (%d)" % drops)
     check(rejected == expected, "E2E rejections %d, the peer's own E2E check expects %d (%d "
           "corrupted and %d repeated among %d frames)" % (rejected, expected, corrupted, repeated,
                                                         len(peer.sent_log)))
@@ -426,40 +506,89 @@ def scenario_e2e(args, triggered=False):
         check(faults and "E2E failure" in faults[0], "the streak's fault: %s" % faults)
 
 
+FLOOD_ID = 0x555
+FLOOD_ATTEMPTS = 3
+
+
+def can_filter_matches(iface, can_id):
+    """How many frames the kernel's CAN core has matched against the receive filters for exactly
+    this standard id on iface (/proc/net/can/rcvlist_sff and rcvlist_fil: 'matches'); None if the
+    kernel does not list it. Counted at delivery, before any socket queue, so nothing need read
+    the socket and nothing is lost to a full queue."""
+    total = None
+    for name in ("rcvlist_sff", "rcvlist_fil"):
+        try:
+            with open("/proc/net/can/" + name) as f:
+                lines = f.read().splitlines()
+        except OSError:
+            continue
+        for line in lines:
+            fields = line.split()
+            # device can_id can_mask function userdata matches ident
+            if len(fields) == 7 and fields[0] == iface and fields[1] == "%03x" % can_id:
+                total = (total or 0) + int(fields[5])
+    return total
+
+
+class FloodWitness:
+    """A socket subscribed to the flood's id and never read: the kernel counts its matches."""
+
+    def __init__(self, iface):
+        self.iface = iface
+        self.sock = socket.socket(socket.PF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
+        self.sock.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FILTER,
+                             struct.pack("=II", FLOOD_ID, 0xC00007FF))
+        self.sock.bind((iface,))
+
+    def count(self):
+        return can_filter_matches(self.iface, FLOOD_ID)
+
+    def close(self):
+        self.sock.close()
+
+
 def flood_run(args, name, with_flood):
-    """3 s of RUN, with or without cangen flooding other ids; the ECU's summary and the rate.
-    cangen starts before and stops after the ECU: starting and ending a process stalls the
-    whole UML guest (its kernel is not preemptible), which says nothing about the flood."""
+    """3 s of RUN, with or without cangen flooding other ids; the ECU's summary and the bus:
+    frames/s of any id (the interface's counter) and of the flood's id (the witness), and the
+    frames of the other ids. cangen starts before and stops after the ECU: starting and ending
+    a process stalls the whole UML guest (its kernel is not preemptible), which says nothing
+    about the flood."""
     flood = None
     if with_flood:
-        flood = subprocess.Popen(["cangen", args.iface, "-g", "0", "-I", "555", "-L", "8", "-D",
-                                  "i", "-p", "1"], stdout=subprocess.DEVNULL,
+        flood = subprocess.Popen(["cangen", args.iface, "-g", "0", "-I", "%X" % FLOOD_ID, "-L",
+                                  "8", "-D", "i", "-p", "1"], stdout=subprocess.DEVNULL,
                                  stderr=subprocess.DEVNULL, preexec_fn=normal_scheduling)
         time.sleep(0.5)
-    # The default deadline (half the period): misses are counted and judged below, not left
-    # to turn the state (a miss streak would only blur what the flood did to the inputs).
-    # The stale limit is 200 ms, not STALE_MS: a guest stall of 40-50 ms (seen in CI, with and
-    # without the flood) would age the inputs past 50 ms; staleness is the silence scenario's.
-    ecu = Ecu(args, name, ["--period-us", "10000", "--stale-ms", "200", "--miss-limit",
-                           "100000", "--rt-priority", "80", "--cpu", "0"])
+    # The default deadline (half the period): misses are counted and printed, not left to turn
+    # the state (a miss streak would only blur what the flood did to the inputs). The stale
+    # limit is far above the guest's stalls: with the flood, a stall aged the inputs to 372 ms
+    # and at 200 ms the loop went DEGRADED for it; staleness is the silence scenario's.
+    ecu = Ecu(args, name, ["--period-us", "10000", "--stale-ms", str(FUNCTIONAL_STALE_MS),
+                           "--miss-limit", "100000", "--rt-priority", "80", "--cpu", "0"])
     peer = Peer(args.iface)
     peer.wait_for_ecu()
-    reached, *_ = peer.drive(5.0, until="RUN")
-    check(reached, "%s: RUN within 5 s" % name)
+    reached, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(reached, "%s: RUN within %.0f s" % (name, EVENTUALLY_S))
     stats = "/sys/class/net/%s/statistics/rx_packets" % args.iface
+    witness = FloodWitness(args.iface)
+    flood_before = witness.count()
     with open(stats) as f:
         rx_before = int(f.read())
     start = time.monotonic()
     peer.drive(3.0)
     seconds = time.monotonic() - start
     with open(stats) as f:
-        rate = (int(f.read()) - rx_before) / seconds
+        frames = int(f.read()) - rx_before
+    flood_after = witness.count()
+    witness.close()
     code, summary = stop_while_driving(ecu, peer)
     if flood:
         flood.terminate()
         flood.wait()
     check(code == 0 and summary is not None, "%s: flipnet-ecu exit status %s" % (name, code))
-    return summary, rate
+    flood_frames = None if None in (flood_before, flood_after) else flood_after - flood_before
+    return {"name": name, "summary": summary, "seconds": seconds, "frames": frames,
+            "flood_frames": flood_frames}
 
 
 def normal_scheduling():
@@ -467,87 +596,140 @@ def normal_scheduling():
     os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
 
 
-def flood_checks(before, loud, after, loud_rate, iface):
+def flooded(run):
+    """The stimulus happened: the flood's frames outnumbered those of every other id (the
+    peer's sensors, the ECU's actions and status) on the bus in the same 3 s. A guest the host
+    starves sends fewer frames of both, so the comparison holds where a fixed rate would not
+    (515 frames/s in all on a quiet host, against 16,800 in CI); without the flood the witness
+    counts none."""
+    n = run["flood_frames"]
+    return n is not None and n > run["frames"] - n
+
+
+def flood_checks(before, loud, after):
     """The flood scenario's checks as (condition, text). Timing is judged only against the runs
     without the flood just before and after it in the same boot, and only where a shared host
     can keep it: the median. The tails (p99, max, deadline misses, skipped periods) are guest
     stalls on that host, with or without a flood, and are printed, not judged."""
     checks = []
-    # A saturated 500 kbit/s bus carries about 4000 8-byte frames/s; cangen -g 0 is as fast as
-    # the guest can send, which in UML is of that order.
-    checks.append((loud_rate > 2000, "flood: %.0f frames/s on %s" % (loud_rate, iface)))
-    checks.append((loud["frames"]["not_bound"] == 0 and loud["frames"]["kernel_rx_drops"] == 0,
-                   "the filters kept the flood out of the ECU's socket: no foreign frame, no drop"))
+    for run in (before, after):
+        checks.append((run["flood_frames"] == 0, "%s: no frame on 0x%X without the flood (%s)"
+                       % (run["name"], FLOOD_ID, run["flood_frames"])))
+    n = loud["flood_frames"]
+    checks.append((flooded(loud), "%s: %s frames on 0x%X outnumber the %s of the other ids in "
+                   "the same %.1f s" % (loud["name"], n, FLOOD_ID,
+                                        None if n is None else loud["frames"] - n,
+                                        loud["seconds"])))
+    b, l, a = before["summary"], loud["summary"], after["summary"]
     # The period is intact when the flood leaves the typical cycle inside the baseline's own
     # spread: its median wake-up, and its median cycle (the drain is where foreign frames would
     # cost), no later than the baseline's 99th percentile, the larger of the runs around it.
     for key, what in (("wake_latency", "wake latency"), ("cycle", "cycle time")):
-        bound = max(before[key]["p99_us"], after[key]["p99_us"])
-        checks.append((loud[key]["p50_us"] <= bound,
+        bound = max(b[key]["p99_us"], a[key]["p99_us"])
+        checks.append((l[key]["p50_us"] <= bound,
                        "median %s with the flood %.0f us <= the baseline's p99 %.0f us (before "
                        "%.0f, after %.0f; median %.0f and %.0f)"
-                       % (what, loud[key]["p50_us"], bound, before[key]["p99_us"],
-                          after[key]["p99_us"], before[key]["p50_us"], after[key]["p50_us"])))
-    checks.append((transitions(loud) == [("INIT", "WARMUP"), ("WARMUP", "RUN")],
-                   "RUN throughout the flood: %s" % transitions(loud)))
-    rt = loud["realtime"]
-    checks.append((rt["memory_locked"] and rt["fifo"] and rt["page_faults_after_warmup"] == 0,
-                   "memory locked, SCHED_FIFO, %s page faults in the loop after warm-up"
-                   % rt["page_faults_after_warmup"]))
+                       % (what, l[key]["p50_us"], bound, b[key]["p99_us"], a[key]["p99_us"],
+                          b[key]["p50_us"], a[key]["p50_us"])))
     return checks
+
+
+def flood_logic_checks(run):
+    """What must hold in every run with the flood, however much it flooded."""
+    s = run["summary"]
+    rt = s["realtime"]
+    return [
+        (s["frames"]["not_bound"] == 0 and s["frames"]["kernel_rx_drops"] == 0,
+         "%s: the filters kept the flood out of the ECU's socket: no foreign frame, no drop"
+         % run["name"]),
+        (transitions(s) == [("INIT", "WARMUP"), ("WARMUP", "RUN")],
+         "%s: RUN throughout the flood: %s" % (run["name"], transitions(s))),
+        (rt["memory_locked"] and rt["fifo"] and rt["page_faults_after_warmup"] == 0,
+         "%s: memory locked, SCHED_FIFO, %s page faults in the loop after warm-up"
+         % (run["name"], rt["page_faults_after_warmup"])),
+    ]
+
+
+def print_flood_run(run):
+    s = run["summary"]
+    w, c = s["wake_latency"], s["cycle"]
+    print("%s: %d cycles in %.2f s, %.0f frames/s on the bus (0x%X: %s/s), deadline misses %d, "
+          "skipped periods %d, wake p50 %.0f p99 %.0f max %.0f us, cycle p50 %.0f p99 %.0f us, "
+          "input age max %.0f us"
+          % (run["name"], s["cycles"], s["duration_s"], run["frames"] / run["seconds"], FLOOD_ID,
+             "-" if run["flood_frames"] is None else "%.0f" % (run["flood_frames"] / run["seconds"]),
+             s["deadline_misses"], s["skipped_periods"], w["p50_us"], w["p99_us"], w["max_us"],
+             c["p50_us"], c["p99_us"], s["input_age"]["max_us"]), flush=True)
 
 
 def scenario_flood(args):
     # The peer is the vehicle's sensor ECU: real time like flipnet-ecu, above the flood.
     os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(70))
     # The baseline before and after the flood, so that a change of the host's load during the
-    # scenario shows in the baseline too.
-    runs = []
-    for name, with_flood in (("flood_baseline_before", False), ("flood", True),
-                             ("flood_baseline_after", False)):
-        summary, rate = flood_run(args, name, with_flood)
-        if summary is None:
+    # scenario shows in the baseline too. The flood run is repeated (at most FLOOD_ATTEMPTS
+    # times) until it flooded: a host that starves the guest can hold cangen to a few hundred
+    # frames/s, and a flood that did not happen proves nothing about the period.
+    before = flood_run(args, "flood_baseline_before", False)
+    if before["summary"] is None:
+        return
+    print_flood_run(before)
+    loud = None
+    for attempt in range(1, FLOOD_ATTEMPTS + 1):
+        loud = flood_run(args, "flood" if attempt == 1 else "flood_%d" % attempt, True)
+        if loud["summary"] is None:
             return
-        runs.append((name, summary, rate))
-    for name, s, rate in runs:
-        w, c = s["wake_latency"], s["cycle"]
-        print("%s: %d cycles in %.2f s, %.0f frames/s on the bus, deadline misses %d, skipped "
-              "periods %d, wake p50 %.0f p99 %.0f max %.0f us, cycle p50 %.0f p99 %.0f us"
-              % (name, s["cycles"], s["duration_s"], rate, s["deadline_misses"],
-                 s["skipped_periods"], w["p50_us"], w["p99_us"], w["max_us"], c["p50_us"],
-                 c["p99_us"]), flush=True)
-    (_, before, _), (_, loud, loud_rate), (_, after, _) = runs
-    for ok, text in flood_checks(before, loud, after, loud_rate, args.iface):
+        print_flood_run(loud)
+        for ok, text in flood_logic_checks(loud):
+            check(ok, text)
+        if flooded(loud):
+            break
+        print("%s: the flood did not outnumber the other frames; again (%d of at most %d)"
+              % (loud["name"], attempt, FLOOD_ATTEMPTS), flush=True)
+    after = flood_run(args, "flood_baseline_after", False)
+    if after["summary"] is None:
+        return
+    print_flood_run(after)
+    for ok, text in flood_checks(before, loud, after):
         check(ok, text)
 
 
 def scenario_link(args):
+    # The 10 s stale limit: the link, down for under a second, is the one fault this run can
+    # have (at 50 ms, a guest stall had the loop DEGRADED for stale input before the link went
+    # down, and held recovery off for over 3 s with inputs aged up to 1.49 s).
     ecu = Ecu(args, "link", periodic())
     peer = Peer(args.iface)
     peer.wait_for_ecu()
-    reached, *_ = peer.drive(5.0, until="RUN")
-    check(reached, "RUN within 5 s")
+    reached, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(reached, "RUN within %.0f s" % EVENTUALLY_S)
     # `ip` runs beside the peer, which keeps sending: starting a process stalls a UML guest for
     # tens of ms, and a peer waiting for it would make the inputs stale before the link is down.
     down = subprocess.Popen(["ip", "link", "set", args.iface, "down"])
     peer.drive(0.4)
     check(down.wait() == 0, "ip link set down")
+    # Down for 0.2 s more after `ip` returned, however late the guest ran it: the ECU, above
+    # the peer, has run its cycles in that time (one every 10 ms).
+    peer.drive(0.2)
     up = subprocess.Popen(["ip", "link", "set", args.iface, "up"])
     peer.drive(0.2)
     check(up.wait() == 0, "ip link set up")
     peer.state = None
-    back, *_ = peer.drive(3.0, until="RUN")
-    check(back, "RUN again after the interface came back up")
+    resumed_at = time.monotonic()
+    back, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(back, "RUN again %.2f s after the interface came back up"
+          % (time.monotonic() - resumed_at))
     peer.drive(0.2)
     code, summary = stop_while_driving(ecu, peer, signal.SIGINT)
     check(code == 0, "flipnet-ecu exit status %s after SIGINT (it survived the link going down)" % code)
     moves = transitions(summary)
-    check(("RUN", "DEGRADED") in moves and moves[-1] == ("DEGRADED", "RUN"),
+    check(moves == [("INIT", "WARMUP"), ("WARMUP", "RUN"), ("RUN", "DEGRADED"), ("DEGRADED", "RUN")],
           "state history %s" % moves)
     if summary:
-        faults = [f for t in summary["transitions"] if t["to"] == "DEGRADED" for f in t["faults"]]
-        check("link down" in faults, "DEGRADED for the link, not only for the silence it "
-              "causes: %s" % faults)
+        faults = degraded_faults(summary)
+        check(bool(faults) and "link down" in faults[0] and
+              set(faults[0]) <= TIMING_FAULTS | {"link down"},
+              "DEGRADED for the link, not only for the silence it causes (and only timing "
+              "faults beside it): %s" % faults)
         frames = summary["frames"]
         check(frames["link_down_events"] >= 1 and frames["link_up_events"] >= 1,
               "link down/up events %d/%d" % (frames["link_down_events"], frames["link_up_events"]))
@@ -558,12 +740,13 @@ def scenario_sigterm(args):
     ecu = Ecu(args, "sigterm", periodic(["--safe-action", "0.125", "--cpu", "7"]))
     peer = Peer(args.iface)
     peer.wait_for_ecu()
-    reached, *_ = peer.drive(5.0, until="RUN")
-    check(reached, "RUN within 5 s")
+    reached, *_ = peer.drive(EVENTUALLY_S, until="RUN")
+    check(reached, "RUN within %.0f s" % EVENTUALLY_S)
     peer.drive(0.3)
     ecu.process.send_signal(signal.SIGTERM)
     peer.listen(1.0)
     code, summary = ecu.stop()
+    peer.drain()  # whatever a guest stall held back: the ECU has exited, its frames are queued
     check(code == 0, "flipnet-ecu exit status %s after SIGTERM" % code)
     last = peer.last_frame
     check(last is not None and last[0] == STEER_ID, "the last ECU frame on the bus is the action "
