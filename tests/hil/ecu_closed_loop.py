@@ -20,7 +20,7 @@ import os
 import subprocess
 import sys
 
-from ecu_hil import Ecu, check, failures
+from ecu_hil import EVENTUALLY_S, TIMING_FAULTS, Ecu, check, failures
 
 SENSORS = {"lane-keeping": "LK_Sensors", "double-integrator": "DI_Sensors"}
 # The state the run must end near: |e_y| (m) for lane keeping, |p| (m) for the double integrator,
@@ -30,15 +30,21 @@ TARGET = {"lane-keeping": ("lateral_offset_m", 0.15), "double-integrator": ("pos
 # Periodic: a plant answer later than one period makes the ECU hold an observation for a cycle
 # (measured worst 2.1% over 5 runs).
 MARGIN = {"triggered": 0.01, "periodic": 0.05}
-# The whole UML guest stalls now and then on a shared host: CI saw 38-50 ms several times a
-# minute, with and without load in the guest. A safe action for such a stall says nothing about
-# the policy on the bus, so the triggered deadline is 100 ms (the plant waits up to 1 s for an
-# answer) and the periodic stale limit 150 ms. Timing is judged by flipnet-latency's tests.
-DEADLINE_US = {"triggered": 100000, "periodic": 10000}
-# What the guest's timing alone makes the ECU report (docs/ecu.md, "States and faults"): a late
-# cycle, an input aged by a stall, the plant's silence between runs.
-TIMING_FAULTS = {"stale input", "deadline missed", "deadline misses in a row",
-                 "no trigger frame in the period"}
+# The whole UML guest stalls now and then on a shared host, for tens of ms up to about 1.5 s. A
+# safe action for such a stall says nothing about the policy on the bus, so in lock step
+# (triggered) the deadline is 3 s, the stale limit 3 s and the trigger timeout 3.5 s: at 100 ms,
+# 150 ms and 200 ms, a stall between two exchanges gave a timeout cycle with a stale input, and
+# the run a safe action that no miss explained. The timeout is what ends a run (the ECU goes
+# DEGRADED for the stale input between runs), so it costs 3.5 s per run. Periodic: the deadline
+# is the whole 10 ms period, the stale limit 150 ms; a stall there shows as skipped periods and
+# is judged as below. The plant waits up to 30 s for an answer and 60 s for a state (its
+# defaults, 1 s and 10 s, are below what a stall and the recovery after it take). Timing is
+# judged by flipnet-latency's tests.
+DEADLINE_US = {"triggered": 3000000, "periodic": 10000}
+TRIGGER_TIMEOUT_US = 3500000
+TRIGGERED_STALE_MS = 3000
+PLANT_WAITS = ["--reply-timeout-ms", str(int(EVENTUALLY_S * 1000)), "--ready-timeout-s",
+               str(int(2 * EVENTUALLY_S))]
 
 
 def binding_args(root, task, net):
@@ -87,8 +93,9 @@ def main():
     if args.mode == "triggered":
         # The period is the trigger timeout: long enough never to cut into a lock-step exchange,
         # and what makes the ECU go DEGRADED between runs. The deadline: DEADLINE_US.
-        timing = ["--trigger", SENSORS[args.task], "--period-us", "200000", "--deadline-us",
-                  str(DEADLINE_US["triggered"])]
+        timing = ["--trigger", SENSORS[args.task], "--period-us", str(TRIGGER_TIMEOUT_US),
+                  "--deadline-us", str(DEADLINE_US["triggered"]), "--stale-ms",
+                  str(TRIGGERED_STALE_MS)]
     else:
         timing = ["--period-us", "10000", "--deadline-us", str(DEADLINE_US["periodic"]),
                   "--stale-ms", "150", "--rt-priority", "80"]
@@ -98,7 +105,8 @@ def main():
     plant_csv = os.path.join(args.work, name + "_plant.csv")
     plant = [args.plant, "--plant", args.task, "--can", args.iface, "--status", "FLIPNET_Status",
              "--noise", args.noise, "--seed", "1", "--runs", str(args.runs), "--json", plant_json,
-             "--csv", plant_csv, "--force"] + binding_args(args.root, args.task, args.net)
+             "--csv", plant_csv, "--force"] + PLANT_WAITS + binding_args(args.root, args.task,
+                                                                           args.net)
     print("+ " + " ".join(plant), flush=True)
     plant_run = subprocess.run(plant, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                timeout=600)
@@ -131,10 +139,10 @@ def main():
     e = ecu_summary
     deadline_us = DEADLINE_US[args.mode]
     print("ECU timing: %d deadline misses and %d skipped periods in %d cycles (%d ms deadline); "
-          "wake-up p50 %.0f us, max %.1f ms" % (e["deadline_misses"], e["skipped_periods"],
-                                                 e["cycles"], deadline_us // 1000,
-                                                 e["wake_latency"]["p50_us"],
-                                                 e["wake_latency"]["max_us"] / 1000), flush=True)
+          "wake-up p50 %.0f us, max %.1f ms; input age max %.1f ms"
+          % (e["deadline_misses"], e["skipped_periods"], e["cycles"], deadline_us // 1000,
+             e["wake_latency"]["p50_us"], e["wake_latency"]["max_us"] / 1000,
+             e["input_age"]["max_us"] / 1000), flush=True)
     # A deadline miss sends the safe action, a skipped period holds an observation: the plant
     # then got what the in-process run never gives, and nothing ties its cost to flipnet-sim's.
     # Both are the guest's timing on a shared host, which it cannot promise: then the figures
