@@ -56,13 +56,18 @@ def main():
     # ecu-first: the probe's connect phase waits for the ECU's first frame (starting a process
     # stalls the UML guest for tens of ms, so either may open its socket first). The trigger
     # timeout (300 ms) is far beyond the probe's 10 ms grid, so no timeout cycle sends an
-    # actuator frame nobody asked for once the exchanges run.
+    # actuator frame nobody asked for once the exchanges run, unless the whole guest stalls
+    # (tens of ms up to 1.5 s on a shared host): then the ECU, above the probe, runs its timeout
+    # cycle before the probe's next exchange, which counts the frame as unexpected. The stale
+    # limit (10 s) and the miss limit lie far above such stalls, so that none turns the state:
+    # at the blob's 150 ms, a stall between a trigger frame's arrival and its cycle would have
+    # the ECU DEGRADED for 16 cycles. The probe waits 5 s for each answer and 30 s to connect.
     ecu_command = [args.ecu, "--model", args.model, "--can", args.iface, "--trigger", "LK_Sensors",
-                   "--period-us", "300000", "--rt-priority", "80", "--stats-json", ecu_json,
-                   "--force", "--quiet"]
+                   "--period-us", "300000", "--stale-ms", "10000", "--miss-limit", "100000",
+                   "--rt-priority", "80", "--stats-json", ecu_json, "--force", "--quiet"]
     probe_command = [args.latency, args.model, "--can", args.iface, "--trigger", "LK_Sensors",
                      "--steps", str(args.steps), "--period-us", "10000", "--peer-timeout-ms",
-                     "5000" if probe_first else "1000", "--rt-priority", "70", "--json",
+                     "5000", "--connect-timeout-ms", "30000", "--rt-priority", "70", "--json",
                      paths["json"], "--csv", paths["csv"], "--svg", paths["svg"], "--force"]
     ecu_log = open(os.path.join(args.work, "ecu.log"), "w")
 
@@ -76,7 +81,7 @@ def main():
         watch.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FILTER,
                          struct.pack("=II", SENSORS_ID, 0x7FF))
         watch.bind((args.iface,))
-        watch.settimeout(10.0)
+        watch.settimeout(30.0)
     print("+ " + " ".join(probe_command), flush=True)
     probe = subprocess.Popen(probe_command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
@@ -85,7 +90,7 @@ def main():
             watch.recv(16)
             print("the probe's first trigger frame is on the bus: the ECU starts now", flush=True)
         except socket.timeout:
-            check(False, "the probe sent its first trigger frame within 10 s")
+            check(False, "the probe sent its first trigger frame within 30 s")
         watch.close()
         ecu = start_ecu()
     try:
@@ -154,10 +159,11 @@ def main():
     with open(ecu_json) as f:
         e = json.load(f)
     triggered = e["cycles"] - e["timeout_cycles"]
-    print("ECU: %d cycles, %d of them timeout cycles; probe: %d connect exchanges, %d warm-up "
-          "and %d measured exchanges lost, %d unexpected frames"
-          % (e["cycles"], e["timeout_cycles"], c["connect_attempts"], c["warmup_lost"], c["lost"],
-             c["unexpected_frames"]), flush=True)
+    print("ECU: %d cycles, %d of them timeout cycles, wake-up max %.1f ms, input age max %.1f ms; "
+          "probe: %d connect exchanges, %d warm-up and %d measured exchanges lost, %d unexpected "
+          "frames" % (e["cycles"], e["timeout_cycles"], e["wake_latency"]["max_us"] / 1000,
+                      e["input_age"]["max_us"] / 1000, c["connect_attempts"], c["warmup_lost"],
+                      c["lost"], c["unexpected_frames"]), flush=True)
     # Every answer the probe counts is a triggered cycle; every triggered cycle is one of the
     # probe's trigger frames: a connect exchange (not counted), or a counted one, answered or lost.
     check(triggered >= c["answered_total"], "the ECU ran %d triggered cycles for %d answers"
