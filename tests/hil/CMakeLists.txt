@@ -169,12 +169,14 @@ if(TARGET flipnet-ecu AND TARGET flipnet-plant)
 endif()
 # The same soak, shorter, with the ECU under valgrind memcheck: ASan cannot run in UML, so this is
 # the leak check at exit (every heap block freed, no invalid access: exit status 99 otherwise).
+# 5 simulated minutes: at 2, a quiet host ran the lock step to its end (7.7 s) before the first
+# fault, and the fault paths went unchecked under valgrind.
 find_program(VALGRIND valgrind)
 if(TARGET flipnet-ecu AND TARGET flipnet-plant AND VALGRIND)
   add_test(NAME hil.ecu_soak_under_valgrind_frees_everything
     COMMAND ${can_bench} --timeout 420 -- /usr/bin/python3
       ${CMAKE_CURRENT_SOURCE_DIR}/ecu_soak.py --ecu $<TARGET_FILE:flipnet-ecu>
-      --plant $<TARGET_FILE:flipnet-plant> --root ${PROJECT_SOURCE_DIR} --sim-minutes 2
+      --plant $<TARGET_FILE:flipnet-plant> --root ${PROJECT_SOURCE_DIR} --sim-minutes 5
       --ecu-wrapper "${VALGRIND} --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=99"
       --work ${CMAKE_CURRENT_BINARY_DIR}/soak_valgrind)
   set_tests_properties(hil.ecu_soak_under_valgrind_frees_everything PROPERTIES

@@ -39,7 +39,7 @@ import threading
 import time
 
 from e2e_frames import e2e_p05_crc_ok
-from ecu_hil import check, failures, p05_rejections
+from ecu_hil import EVENTUALLY_S, TIMING_FAULTS, check, failures, p05_rejections
 from ecu_closed_loop import binding_args
 
 # Per task: the sensor message (the trigger), its id and E2E max delta, the status id, dt.
@@ -56,19 +56,27 @@ STATES = {0: "INIT", 1: "WARMUP", 2: "RUN", 3: "DEGRADED", 4: "STOPPED"}
 # has a stale input and is a fault: no cycle in RUN sends the safe action except a deadline miss.
 # Both lie far above the guest stalls (40-50 ms in CI, over 100 ms on a loaded host: commit
 # 53d9b1c), which would otherwise end a lock-step exchange in a timeout cycle that no fault
-# caused. The deadline, 100 ms from the trigger frame's arrival, is that of the closed-loop tests.
+# caused; a stall past them (up to 1.5 s seen) gives a stale timeout cycle, a timing fault, which
+# the per-fault checks below tell from the fault's own kind. The deadline, 100 ms from the
+# trigger frame's arrival: each miss is accounted for exactly; the miss limit is out of reach, so
+# that misses never turn the state.
 PERIOD_US = 500000
 STALE_MS = 400
 DEADLINE_US = 100000
+MISS_LIMIT = 100000
 E2E_FAULT_LIMIT = 1  # one rejected sensor frame is a fault: E2E shows at the first faulty cycle
 OBS_LEN, RECOVER_CYCLES = 16, 10  # the shipped FlipNet's window; --recover-cycles default
 # The bound on RUN again after a fault ends, judged per fault. Recovery needs max(recover, obs_len)
 # = 16 fault-free triggered cycles, plus at most two timeout cycles (the plant may be waiting for
 # one when the fault ends, and the first sensor frame after a gap is an E2E WRONGSEQUENCE), plus
-# the port's link probe (20 ms) after a link fault. In wall time: those cycles, the gateway
-# command that ends the fault (a process start, 0.1-0.5 s in UML) and guest stalls.
+# the port's link probe (20 ms) after a link fault. The cycles count from the later of the fault's
+# end and the last cycle with a timing fault in the recovery (a deadline miss, or a stale input
+# when a guest stall outlasted the trigger timeout): each starts the fault-free count again.
+# The wall time (the gateway command that ends the fault, a process start of 0.1-0.5 s in UML,
+# and guest stalls of up to 1.5 s) is printed; it must stay within EVENTUALLY_S.
 RECOVERY_CYCLES_BOUND = OBS_LEN + 6
-RECOVERY_S_BOUND = 2.5
+RECOVERY_S_BOUND = EVENTUALLY_S
+NEAR_END_S = 2.5  # a fault that ends this close to the plant's last step is not judged
 KINDS = ("silence", "corruption", "link", "flood_other", "flood_own")
 EXPECTED = {"silence": "stale input", "corruption": "E2E failure", "link": "link down",
             "flood_own": "E2E failure"}
@@ -246,6 +254,11 @@ class Recorder(threading.Thread):
             self.packed += RECORD.pack(stamp, can_id & 0x1FFFFFFF, length, data[8:16])
 
 
+def fault_names(text):
+    """The fault names of a transition as the ECU's log words them, without the input named."""
+    return [f for f in re.sub(r" \([^)]*\)", "", text).split(", ") if f]
+
+
 def parse_transitions(log_path):
     moves = []
     with open(log_path) as f:
@@ -327,14 +340,15 @@ def main():
     model = os.path.join(args.root, "models", args.task, args.net + ".flip")
     ecu_log = os.path.join(args.work, "soak_ecu.log")
     ecu_json = os.path.join(args.work, "soak_ecu.json")
-    ecu_cmd = shlex.split(args.ecu_wrapper) + [args.ecu, "--model", model, "--can", args.ecu_if, "--status-id", "0x700",
-               "--trigger", task["sensors"], "--period-us", str(PERIOD_US), "--deadline-us",
-               str(DEADLINE_US), "--stale-ms", str(STALE_MS), "--e2e-fault-limit",
-               str(E2E_FAULT_LIMIT), "--rt-priority", "80", "--stats-json", ecu_json, "--force"]
+    ecu_cmd = shlex.split(args.ecu_wrapper) + [
+        args.ecu, "--model", model, "--can", args.ecu_if, "--status-id", "0x700", "--trigger",
+        task["sensors"], "--period-us", str(PERIOD_US), "--deadline-us", str(DEADLINE_US),
+        "--miss-limit", str(MISS_LIMIT), "--stale-ms", str(STALE_MS), "--e2e-fault-limit",
+        str(E2E_FAULT_LIMIT), "--rt-priority", "80", "--stats-json", ecu_json, "--force"]
     print("+ " + " ".join(ecu_cmd), flush=True)
     ecu = subprocess.Popen(ecu_cmd, stdout=open(ecu_log, "w"), stderr=subprocess.STDOUT)
     slow = 6.0 if args.ecu_wrapper else 1.0  # valgrind starts and ends the ECU slowly
-    check(read_status(args.ecu_if, 10.0 * slow) is not None,
+    check(read_status(args.ecu_if, EVENTUALLY_S * slow) is not None,
           "the ECU's status frames are on its bus")
 
     plant_json = os.path.join(args.work, "soak_plant.json")
@@ -346,7 +360,8 @@ def main():
     plant_log = os.path.join(args.work, "soak_plant.log")
     plant = subprocess.Popen(plant_cmd, stdout=open(plant_log, "w"), stderr=subprocess.STDOUT)
     plant_done = lambda: plant.poll() is not None
-    check(wait_for_state(args.ecu_if, "RUN", 30.0, plant_done) == "RUN", "RUN with the plant")
+    check(wait_for_state(args.ecu_if, "RUN", EVENTUALLY_S * slow, plant_done) == "RUN",
+          "RUN with the plant")
 
     # Progress of the plant, from the kernel's counter of its bus: one sensor frame plus the two
     # routed ECU frames per exchange (an estimate, used only to stop injecting near the end).
@@ -380,7 +395,7 @@ def main():
         if plant_done():
             break
         if read_status(args.ecu_if, 2.0) != "RUN":
-            if wait_for_state(args.ecu_if, "RUN", 10.0, plant_done) != "RUN":
+            if wait_for_state(args.ecu_if, "RUN", EVENTUALLY_S, plant_done) != "RUN":
                 check(plant_done(), "RUN before fault %d" % (len(injected) + 1))
                 break
         # Near the end, no new fault: its window and recovery must lie inside the plant's run.
@@ -416,8 +431,9 @@ def main():
         injected.append(record)
         print("soak: fault %d %s %.3f s at exchange ~%d" % (len(injected), kind, duration,
                                                             record["step"]), flush=True)
-        if wait_for_state(args.ecu_if, "RUN", 10.0, plant_done) is None and not plant_done():
-            check(False, "RUN again within 10 s after fault %d (%s)" % (len(injected), kind))
+        if wait_for_state(args.ecu_if, "RUN", EVENTUALLY_S, plant_done) is None and not plant_done():
+            check(False, "RUN again within %.0f s after fault %d (%s)"
+                  % (EVENTUALLY_S, len(injected), kind))
             break
     rss.append((len(injected), vm_status(ecu.pid)))
     plant_vm[0] = vm_status(plant.pid) or plant_vm[0]
@@ -465,6 +481,10 @@ def main():
         check(False, "the ECU wrote its summary")
         return finish(wall_s)
     s = json.load(open(ecu_json))
+    # Injection stops when the plant's remaining steps would not cover the next fault and its
+    # recovery: a fast guest can run a short soak to its end before the first one.
+    check(len(injected) >= 1, "faults injected: %d (a soak without one proves only the run)"
+          % len(injected))
     verify(args, task, s, injected, recorder, parse_transitions(ecu_log), rss,
            plant_json if plant_code == 0 else None, sim_s)
     return finish(wall_s, sim_s, len(injected))
@@ -545,7 +565,7 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
           "status frames on the bus %d + cycles missing from the bus %d = cycles + 1; frames "
           "dropped %d = 2 x missing" % (len(status), gaps, fr["dropped"]))
     bus_states = {k: 0 for k in STATES.values()}
-    run_missed, prev_miss, miss_step = 0, 0, set()
+    run_missed, prev_miss, miss_step, prev_stale, stale_step = 0, 0, set(), 0, set()
     for k in range(cycles):
         if k in by_cycle:
             d = by_cycle[k][1]
@@ -556,6 +576,10 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
                 miss_step.add(k)
                 run_missed += 1 if state == "RUN" else 0
             prev_miss = miss
+            stale = d[4] | d[5] << 8
+            if stale > prev_stale:
+                stale_step.add(k)
+            prev_stale = stale
     for name in ("INIT", "WARMUP", "RUN"):
         check(bus_states[name] == state_cycles[name], "%s cycles: %d status frames on the bus, "
               "%d in the summary" % (name, bus_states[name], state_cycles[name]))
@@ -631,27 +655,44 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
         at = bisect.bisect_left(good_times, start)  # plant exchanges before it
         label = "fault %d %s (%.2f s, at %.0f s simulated)" % (n, kind, fault["duration"],
                                                             at * task["dt"])
-        if end + RECOVERY_S_BOUND > plant_end:
+        if end + NEAR_END_S > plant_end:
             print("soak: %s not judged: the plant's run ended within %.1f s of it"
-                  % (label, RECOVERY_S_BOUND))
+                  % (label, NEAR_END_S))
             continue
+        lo, hi = (bisect.bisect_left(sensor_times, x) for x in (start, end))
+        if kind in ("flood_other", "flood_own"):
+            # The stimulus happened when the flood outnumbered the plant's own sensor frames on
+            # the ECU's bus in the same window: a host that starves the guest slows cangen and
+            # the lock step alike, where a fixed rate would not hold (a window the guest slept
+            # through carries neither, and is not judged).
+            good = sum(1 for _, d in sensors[lo:hi] if e2e_p05_crc_ok(d, E2E_DATA_ID[args.task]))
+            if kind == "flood_other":
+                # Frames on the ECU's bus in the window less the lock step's (sensor, action and
+                # status frame per cycle): cangen's.
+                slo, shi = (bisect.bisect_left(status_times, x) for x in (start, end))
+                flood = fault["bus_frames"] - (hi - lo) - 2 * (shi - slo)
+                what = "frames on 0x555"
+            else:
+                flood = hi - lo - good
+                what = "junk frames on the ECU's receive id, each an E2E rejection (the total above)"
+            if flood <= 0 and good == 0:
+                unjudged[kind] = unjudged.get(kind, 0) + 1
+                print("soak: %s not judged: no frame on the ECU's bus in the window (a guest "
+                      "stall)" % label)
+                continue
+            check(flood > good, "%s: %d %s outnumber the %d sensor frames of the plant in the "
+                  "window (%.0f frames/s)" % (label, flood, what, good, flood / (end - start)))
+        # A transition for timing faults alone (a guest stall past the trigger timeout, or a
+        # flood that starved the plant) is not the fault's doing: accepted, and the fault's own
+        # kind not judged (it shows as a transition only from RUN). A fault of another kind is
+        # never accepted.
+        timing_only = bool(down) and set(fault_names(down[0][5])) <= TIMING_FAULTS
         if kind == "flood_other":
-            # Frames on the ECU's bus in the window less the lock step's (sensor, action and
-            # status frame per cycle): cangen's.
-            lo, hi = (bisect.bisect_left(sensor_times, x) for x in (start, end))
-            slo, shi = (bisect.bisect_left(status_times, x) for x in (start, end))
-            rate = (fault["bus_frames"] - (hi - lo) - 2 * (shi - slo)) / (end - start)
-            check(not down and rate > 100, "%s: RUN throughout, a flood of %.0f frames/s on "
-                  "0x555" % (label, rate))
-            kinds_seen.setdefault(kind, 0)
-            kinds_seen[kind] += 1
+            check(not down or timing_only, "%s: RUN throughout%s" % (
+                label, "" if not down else ", or DEGRADED for timing faults only: " + down[0][5]))
+            kinds_seen[kind] = kinds_seen.get(kind, 0) + 1
             continue
         if kind == "flood_own":
-            lo, hi = (bisect.bisect_left(sensor_times, x) for x in (start, end))
-            junk = sum(1 for _, d in sensors[lo:hi]
-                       if not e2e_p05_crc_ok(d, E2E_DATA_ID[args.task]))
-            check(junk > 20, "%s: %d junk frames on the ECU's receive id, each an E2E rejection "
-                  "(the total above)" % (label, junk))
             if not down:
                 print("ok:   %s: RUN throughout (no cycle drained a junk frame after its sensor "
                       "frame)" % label)
@@ -666,7 +707,6 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
             # twin (while both routes stand, each frame comes twice). A loaded guest can starve
             # the plant through the cangw start, so a timeout cycle may come first: stale input,
             # before any corrupted frame. That fault is not the corruption's; not judged.
-            lo, hi = (bisect.bisect_left(sensor_times, x) for x in (start, end))
             window = sensors[lo:hi]
             clean = {d[2] for _, d in window if e2e_p05_crc_ok(d, E2E_DATA_ID[args.task])}
             first_bad = next((tm for tm, d in window if d[2] not in clean and
@@ -677,6 +717,11 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
                       "corrupted frame reached the ECU" % (label, faults_text,
                                                            first_bad - down[0][1]))
                 seen = None
+        elif kind in ("link", "flood_own") and down and not seen and timing_only:
+            unjudged[kind] = unjudged.get(kind, 0) + 1
+            print("soak: %s: kind not judged: DEGRADED first for timing faults only: %s"
+                  % (label, faults_text))
+            seen = None
         if kind == "silence":
             seen = seen and "E2E" not in faults_text and "link" not in faults_text
         if seen is not None:
@@ -696,19 +741,22 @@ def verify(args, task, s, injected, recorder, moves, rss, plant_json, sim_s):
             continue
         first_after = next((c for c in present[bisect.bisect_left(present, lo_cycle):]
                             if by_cycle[c][0] > end), back[2])
-        # A deadline miss (a guest stall over 100 ms) is a fault of its own and starts the
-        # fault-free count again: the cycle bound counts from the last one.
-        misses = [c for c in present[bisect.bisect_left(present, first_after):
+        # A deadline miss (a guest stall over 100 ms), or a stale input after the fault ended (a
+        # timeout cycle: the fault's last, or a guest stall's), is a fault of its own and starts
+        # the fault-free count again: the cycle bound counts from the last one.
+        timing = [c for c in present[bisect.bisect_left(present, first_after):
                                      bisect.bisect_right(present, back[2])]
-                  if c in miss_step]
-        if misses:
-            print("soak: %s: a deadline miss in cycle %d during the recovery" % (label, misses[-1]))
-        n_cycles = back[2] - max([first_after] + [c + 1 for c in misses]) + 1
+                  if c in miss_step or (c in stale_step and c < back[2])]
+        if timing:
+            print("soak: %s: the last cycle with a timing fault in the recovery: %d (%s)"
+                  % (label, timing[-1], "deadline miss" if timing[-1] in miss_step
+                     else "stale input"))
+        n_cycles = back[2] - max([first_after] + [c + 1 for c in timing]) + 1
         seconds = back[0] - end
         worst[kind] = max(worst.get(kind, (0, 0)), (seconds, n_cycles))
         check(n_cycles <= RECOVERY_CYCLES_BOUND and seconds <= RECOVERY_S_BOUND,
-              "%s: RUN again %.3f s / %d cycles after it ended (bound %.1f s, %d cycles)"
-              % (label, seconds, n_cycles, RECOVERY_S_BOUND, RECOVERY_CYCLES_BOUND))
+              "%s: RUN again %.3f s / %d cycles after it ended (bound %d cycles; %.0f s)"
+              % (label, seconds, n_cycles, RECOVERY_CYCLES_BOUND, RECOVERY_S_BOUND))
     for kind in KINDS:
         n_kind = sum(1 for f in injected if f["kind"] == kind)
         if n_kind:
