@@ -17,12 +17,12 @@ subprocess. Scenarios (each one CTest entry, docs/ecu.md "HIL tests"):
              --e2e-fault-limit rejections is a fault (DEGRADED), then RUN again
   e2e_triggered  the same with --trigger: a rejected trigger frame starts no cycle
   flood      cangen at full rate on other ids, between a run without it before and one after:
-             more flood frames than the runs without it had frames of any id (the flood run
-             repeated, at most 3 times, until it is so), the median wake latency and cycle time
-             within the baseline's p99, RUN throughout, no foreign frame in the ECU's socket, no
-             page fault in the loop after warm-up; the tails (p99, misses, skipped periods) and
-             the frame rates are printed, not judged
-  link       the interface down and up: DEGRADED while down, RUN again after
+             none of its frames without it, and with it more of them than frames of every other
+             id in the same 3 s (the flood run repeated, at most 3 times, until it is so), the
+             median wake latency and cycle time within the baseline's p99, RUN throughout, no
+             foreign frame in the ECU's socket, no page fault in the loop after warm-up; the
+             tails (p99, misses, skipped periods) and the frame rates are printed, not judged
+  link       the interface down and up: DEGRADED for link down while down, RUN again after
   sigterm    SIGTERM: the ECU's last frame on the bus is the (fixed) safe action
 Where timing is not the subject, stale limits, deadlines, trigger timeouts and miss limits lie
 far above the whole-guest stalls of a shared host (up to 1.5 s seen), and waits for an eventual
