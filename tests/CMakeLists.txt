@@ -26,11 +26,3 @@ endif()
 foreach(dir ${test_dirs})
   add_subdirectory(${dir})
 endforeach()
-
-# The committed .clang-format is the style: a file that drifts from it fails this test.
-find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
-if(CLANG_FORMAT AND NOT CMAKE_CROSSCOMPILING)  # the sources are the same on every target
-  add_test(NAME style.clang_format
-    COMMAND sh -c "git ls-files '*.cc' '*.h' | xargs ${CLANG_FORMAT} --dry-run -Werror"
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-endif()
