@@ -74,8 +74,6 @@ void LipschitzHead::evaluate(const float* x, float* out) {
   const float k = m.lipschitz_k == blob::LipschitzK::kGlobal ? m.lipschitz_constant : local_k(x);
   const float gain = k / (norm + m.lips_eps);
   for (uint32_t i = 0; i < m.action_dim; ++i) out[i] *= gain;
-  last_jacobian_norm_ = norm;
-  last_k_ = k;
 }
 
 }  // namespace flipnet

@@ -16,10 +16,6 @@ class LipschitzHead {
   // Writes action_dim raw outputs (before the output map) for the network input x.
   void evaluate(const float* x, float* out);
 
-  // The last evaluation's Frobenius norm of J_f and K(x), for tests and diagnostics.
-  float last_jacobian_norm() const { return last_jacobian_norm_; }
-  float last_k() const { return last_k_; }
-
  private:
   float local_k(const float* x);
 
@@ -31,8 +27,6 @@ class LipschitzHead {
   float* ping_ = nullptr;  // K network scratch
   float* pong_ = nullptr;
   uint32_t offsets_[blob::kMaxLayers] = {};
-  float last_jacobian_norm_ = 0.0f;
-  float last_k_ = 0.0f;
 };
 
 }  // namespace flipnet

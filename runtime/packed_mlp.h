@@ -20,9 +20,8 @@ class PackedMlp {
   // floats of the filtered spectrum instead of the filtered row. Measuring arenas only add up.
   void init(const Model& model, bool spectral_input, Arena& arena);
 
-  // The first layer's input: input_width() values to fill.
+  // The first layer's input, its column count of values to fill.
   float* input() { return input_; }
-  uint32_t input_width() const { return layers_[0].cols(); }
 
   // Runs every layer on input(); returns the output layer's values (its real rows first).
   const float* run();

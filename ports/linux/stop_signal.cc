@@ -38,8 +38,5 @@ bool stop_requested() {
 int stop_signal_number() {
   return static_cast<int>(g_stop_signal);
 }
-void request_stop() {
-  g_stop = 1;
-}
 
 }  // namespace flipnet::linux_port

@@ -9,7 +9,6 @@ namespace flipnet::linux_port {
 bool install_stop_signal_handlers();
 bool stop_requested();
 int stop_signal_number();  // the signal that asked, 0 if none
-void request_stop();       // the same as a signal, for a duration limit or a test
 
 // Blocks (or unblocks) SIGINT and SIGTERM in the calling thread; a thread started meanwhile
 // inherits the mask. Threads other than the loop's start blocked, so the signal reaches the loop

@@ -75,7 +75,6 @@ Status ControlLoop::init(Policy& policy, const can::IoBinding& binding, const Lo
   pending_worst_late_ns_ = 0;
   alive_ = 0;
   timing_started_ = false;
-  for (uint32_t i = 0; i < action_dim_; ++i) sent_[i] = 0.0f;
   return Status::Ok();
 }
 
@@ -224,7 +223,6 @@ void ControlLoop::send_action(Span<const float> action) {
   // failure still sends nothing rather than half a command.
   if (!action_frames_.encode_actions(action, {tx_, blob::kMaxIoMessages}, &report).ok()) return;
   stats_.clamped_actions += report.clamped_count;
-  for (uint32_t i = 0; i < action_dim_; ++i) sent_[i] = action[i];
   for (uint32_t f = 0; f < report.frame_count; ++f) {
     if (transport_->send(tx_[f])) {
       ++stats_.frames_sent;

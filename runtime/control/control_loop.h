@@ -68,8 +68,6 @@ class ControlLoop {
   const LoopConfig& config() const { return config_; }
   const LoopStatistics& statistics() const { return stats_; }
   const InputCheck& input_check() const { return input_check_; }
-  // The action of the last cycle (policy or safe), action_dim values.
-  Span<const float> last_action_sent() const { return {sent_, action_dim_}; }
   const can::ObservationSlots& slots() const { return slots_; }
 
  private:
@@ -101,7 +99,6 @@ class ControlLoop {
   can::CanFrame tx_[blob::kMaxIoMessages] = {};
   float action_[blob::kMaxIoSignals] = {};
   float safe_[blob::kMaxIoSignals] = {};
-  float sent_[blob::kMaxIoSignals] = {};
   float last_policy_[blob::kMaxIoSignals] = {};
   bool has_policy_action_ = false;
   bool trigger_missing_ = false;

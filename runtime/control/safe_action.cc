@@ -2,18 +2,6 @@
 
 namespace flipnet::control {
 
-const char* safe_action_kind_name(SafeActionKind kind) {
-  switch (kind) {
-    case SafeActionKind::kZero:
-      return "zero";
-    case SafeActionKind::kHold:
-      return "hold";
-    case SafeActionKind::kFixed:
-      return "fixed";
-  }
-  return "unknown";
-}
-
 void fill_safe_action(const SafeAction& safe, Span<const float> last_policy_action,
                       Span<float> out) {
   for (size_t i = 0; i < out.size; ++i) {

@@ -14,8 +14,6 @@ namespace flipnet::control {
 
 enum class SafeActionKind : uint8_t { kZero, kHold, kFixed };
 
-const char* safe_action_kind_name(SafeActionKind kind);  // "zero", "hold", "fixed"
-
 struct SafeAction {
   SafeActionKind kind = SafeActionKind::kZero;
   uint32_t count = 0;                      // kFixed: values given, must equal action_dim

@@ -41,8 +41,6 @@ class Supervisor {
   void stop() { state_ = EcuState::kStopped; }
 
   EcuState state() const { return state_; }
-  uint32_t good_streak() const { return good_streak_; }
-  uint32_t miss_streak() const { return miss_streak_; }
 
  private:
   SupervisorConfig config_;
