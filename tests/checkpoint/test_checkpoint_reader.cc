@@ -16,27 +16,27 @@ using Catch::Contains;
 namespace fs = std::filesystem;
 
 std::string expected_sha(const std::string& name) {
-  return test::expected_json().at(name).at("sha256").get<std::string>();
+  return testing::expected_json().at(name).at("sha256").get<std::string>();
 }
 
 TEST_CASE("reader: torch zip") {
-  const CheckpointSource source = read_checkpoint(test::fixture("mlp_state_dict.pt"));
-  CHECK(source.path == test::fixture("mlp_state_dict.pt"));
+  const CheckpointSource source = read_checkpoint(testing::fixture("mlp_state_dict.pt"));
+  CHECK(source.path == testing::fixture("mlp_state_dict.pt"));
   CHECK(source.format == "torch-zip");
   CHECK(source.sha256 == expected_sha("mlp_state_dict.pt"));
   CHECK_FALSE(source.gops.has_value());
-  test::check_matches_expected("mlp_state_dict.pt", source.tensors);
+  testing::check_matches_expected("mlp_state_dict.pt", source.tensors);
 }
 
 TEST_CASE("reader: safetensors") {
-  const CheckpointSource source = read_checkpoint(test::fixture("good.safetensors"));
+  const CheckpointSource source = read_checkpoint(testing::fixture("good.safetensors"));
   CHECK(source.format == "safetensors");
   CHECK(source.sha256 == expected_sha("good.safetensors"));
-  test::check_matches_expected("good.safetensors", source.tensors);
+  testing::check_matches_expected("good.safetensors", source.tensors);
 }
 
 TEST_CASE("reader: GOPS run folder; the hash is the .pkl's") {
-  const CheckpointSource source = read_checkpoint(test::fixture("gops_run_multi"));
+  const CheckpointSource source = read_checkpoint(testing::fixture("gops_run_multi"));
   CHECK(source.format == "gops-run");
   REQUIRE(source.gops.has_value());
   CHECK(source.gops->iteration_file == "apprfunc_10000.pkl");
@@ -44,29 +44,29 @@ TEST_CASE("reader: GOPS run folder; the hash is the .pkl's") {
   REQUIRE(source.notes.size() == 1);
   CHECK_THAT(source.notes[0], Contains("GOPS run: read apprfunc_10000.pkl"));
   const CheckpointSource named =
-      read_checkpoint(test::fixture("gops_run_multi"), "apprfunc_2000.pkl");
+      read_checkpoint(testing::fixture("gops_run_multi"), "apprfunc_2000.pkl");
   CHECK(named.sha256 == expected_sha("gops_run_multi/apprfunc/apprfunc_2000.pkl"));
   CHECK(named.tensors.at("policy.pi.K.K").values == std::vector<double>{2000.0});
 }
 
 TEST_CASE("reader: the extension does not matter") {
-  test::ScratchDir dir;
-  fs::copy_file(test::fixture("good.safetensors"), dir.path("weights.pt"));
-  fs::copy_file(test::fixture("mlp_state_dict.pt"), dir.path("weights.safetensors"));
+  testing::ScratchDir dir;
+  fs::copy_file(testing::fixture("good.safetensors"), dir.path("weights.pt"));
+  fs::copy_file(testing::fixture("mlp_state_dict.pt"), dir.path("weights.safetensors"));
   CHECK(read_checkpoint(dir.path("weights.pt")).format == "safetensors");
   CHECK(read_checkpoint(dir.path("weights.safetensors")).format == "torch-zip");
 }
 
 TEST_CASE("reader: an iteration file only makes sense for a run folder") {
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("mlp_state_dict.pt"), "apprfunc_1.pkl"),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("mlp_state_dict.pt"), "apprfunc_1.pkl"),
                     Contains("can only be chosen for a GOPS run folder"));
 }
 
 TEST_CASE("reader: files above the size cap and folders-as-files are refused") {
-  CHECK_THROWS_WITH(read_file_bytes(test::fixture("views.pt"), 1000),
+  CHECK_THROWS_WITH(read_file_bytes(testing::fixture("views.pt"), 1000),
                     Contains("views.pt: larger than 1000 bytes"));
-  CHECK(read_file_bytes(test::fixture("views.pt"), 1u << 20).size() > 1000);
-  test::ScratchDir dir;
+  CHECK(read_file_bytes(testing::fixture("views.pt"), 1u << 20).size() > 1000);
+  testing::ScratchDir dir;
   CHECK_THROWS_WITH(read_file_bytes(dir.path()), Contains("not a regular file"));
 }
 

@@ -15,7 +15,7 @@ using Catch::Contains;
 namespace fs = std::filesystem;
 
 TEST_CASE("GOPS: DDPG gym_pendulum run") {
-  const GopsRun run = read_gops_run(test::third_party_fixture("gops/ddpg_gym_pendulum"));
+  const GopsRun run = read_gops_run(testing::third_party_fixture("gops/ddpg_gym_pendulum"));
   const GopsConfig& c = run.config;
   CHECK(c.obs_dim == 3);
   CHECK(c.action_dim == 1);
@@ -49,7 +49,7 @@ TEST_CASE("GOPS: DDPG gym_pendulum run") {
 }
 
 TEST_CASE("GOPS: INFADP veh3dofconti run with per-observation obs_scale") {
-  const GopsRun run = read_gops_run(test::third_party_fixture("gops/infadp_veh3dofconti"));
+  const GopsRun run = read_gops_run(testing::third_party_fixture("gops/infadp_veh3dofconti"));
   const GopsConfig& c = run.config;
   CHECK(c.obs_dim == 26);
   CHECK(c.action_dim == 2);
@@ -68,11 +68,11 @@ TEST_CASE("GOPS: INFADP veh3dofconti run with per-observation obs_scale") {
 }
 
 TEST_CASE("GOPS: the highest iteration is read, numerically, and _opt files are skipped") {
-  const std::string dir = test::fixture("gops_run_multi");
+  const std::string dir = testing::fixture("gops_run_multi");
   const GopsRun run = read_gops_run(dir);
   CHECK(run.config.iteration_file == "apprfunc_10000.pkl");  // not "500" (string order)
   CHECK(run.tensors.at("policy.pi.K.K").values == std::vector<double>{10000.0});
-  test::check_matches_expected("gops_run_multi/apprfunc/apprfunc_10000.pkl", run.tensors);
+  testing::check_matches_expected("gops_run_multi/apprfunc/apprfunc_10000.pkl", run.tensors);
 
   const GopsConfig& c = run.config;
   CHECK(c.policy_func_type == "LipsNet");
@@ -86,7 +86,7 @@ TEST_CASE("GOPS: the highest iteration is read, numerically, and _opt files are 
 }
 
 TEST_CASE("GOPS: a named apprfunc file is read, _opt included") {
-  const std::string dir = test::fixture("gops_run_multi");
+  const std::string dir = testing::fixture("gops_run_multi");
   const GopsRun opt = read_gops_run(dir, "apprfunc_20000_opt.pkl");
   CHECK(opt.config.iteration_file == "apprfunc_20000_opt.pkl");
   CHECK(opt.tensors.at("policy.pi.K.K").values == std::vector<double>{20000.0});
@@ -98,12 +98,12 @@ TEST_CASE("GOPS: a named apprfunc file is read, _opt included") {
 
 // A run folder in a scratch dir with `config` as config.json and one good apprfunc file.
 struct ScratchRun {
-  test::ScratchDir dir;
+  testing::ScratchDir dir;
   explicit ScratchRun(const std::string& config, bool with_checkpoint = true) {
-    test::write_text(dir.path("config.json"), config);
+    testing::write_text(dir.path("config.json"), config);
     if (with_checkpoint) {
       fs::create_directory(dir.path("apprfunc"));
-      fs::copy_file(test::fixture("gops_run_multi/apprfunc/apprfunc_500.pkl"),
+      fs::copy_file(testing::fixture("gops_run_multi/apprfunc/apprfunc_500.pkl"),
                     dir.path("apprfunc/apprfunc_500.pkl"));
     }
   }
@@ -126,14 +126,14 @@ TEST_CASE("GOPS: a minimal config reads, optional keys stay empty, null means ab
 }
 
 TEST_CASE("GOPS: missing files are reported clearly") {
-  test::ScratchDir empty;
+  testing::ScratchDir empty;
   CHECK_THROWS_WITH(read_gops_run(empty.path()), Contains("config.json: missing"));
   ScratchRun no_folder(config_with(""), false);
   CHECK_THROWS_WITH(read_gops_run(no_folder.dir.path()), Contains("apprfunc: missing"));
   ScratchRun no_files(config_with(""), false);
   fs::create_directory(no_files.dir.path("apprfunc"));
-  test::write_text(no_files.dir.path("apprfunc/notes.txt"), "x");
-  test::write_text(no_files.dir.path("apprfunc/apprfunc_7_best.pkl"), "x");
+  testing::write_text(no_files.dir.path("apprfunc/notes.txt"), "x");
+  testing::write_text(no_files.dir.path("apprfunc/apprfunc_7_best.pkl"), "x");
   CHECK_THROWS_WITH(read_gops_run(no_files.dir.path()),
                     Contains("no apprfunc_<iteration>.pkl or apprfunc_<iteration>_opt.pkl files"));
 }
@@ -141,9 +141,9 @@ TEST_CASE("GOPS: missing files are reported clearly") {
 TEST_CASE("GOPS: a run with only _opt snapshots reads the highest, numerically, and says so") {
   ScratchRun run(config_with(""), false);
   fs::create_directory(run.dir.path("apprfunc"));
-  fs::copy_file(test::fixture("gops_run_multi/apprfunc/apprfunc_20000_opt.pkl"),
+  fs::copy_file(testing::fixture("gops_run_multi/apprfunc/apprfunc_20000_opt.pkl"),
                 run.dir.path("apprfunc/apprfunc_20000_opt.pkl"));
-  fs::copy_file(test::fixture("gops_run_multi/apprfunc/apprfunc_10000.pkl"),
+  fs::copy_file(testing::fixture("gops_run_multi/apprfunc/apprfunc_10000.pkl"),
                 run.dir.path("apprfunc/apprfunc_9000_opt.pkl"));  // "9000" > "20000" as text
   const GopsRun read = read_gops_run(run.dir.path());
   CHECK(read.config.iteration_file == "apprfunc_20000_opt.pkl");
@@ -152,19 +152,19 @@ TEST_CASE("GOPS: a run with only _opt snapshots reads the highest, numerically, 
                                         "best-return snapshot file(s)") &&
                                    Contains("no apprfunc_<N>.pkl"));
   // A broken _opt file is reported by name: it was the one chosen.
-  test::write_text(run.dir.path("apprfunc/apprfunc_30000_opt.pkl"), "not a zip");
+  testing::write_text(run.dir.path("apprfunc/apprfunc_30000_opt.pkl"), "not a zip");
   CHECK_THROWS_WITH(read_gops_run(run.dir.path()),
                     Contains("apprfunc_30000_opt.pkl: not a recognised checkpoint"));
 }
 
 TEST_CASE("GOPS: with both kinds the plain highest is read and the _opt file is named") {
-  const GopsRun run = read_gops_run(test::fixture("gops_run_multi"));
+  const GopsRun run = read_gops_run(testing::fixture("gops_run_multi"));
   CHECK(run.config.iteration_file == "apprfunc_10000.pkl");
   CHECK_THAT(run.choice_note,
              Contains("read apprfunc_10000.pkl, the highest N of 3 apprfunc_<N>.pkl file(s)") &&
                  Contains("apprfunc_20000_opt.pkl is there too: --iteration-file "
                           "apprfunc_20000_opt.pkl exports it"));
-  CHECK_THAT(read_gops_run(test::fixture("gops_run_multi"), "apprfunc_2000.pkl").choice_note,
+  CHECK_THAT(read_gops_run(testing::fixture("gops_run_multi"), "apprfunc_2000.pkl").choice_note,
              Contains("read apprfunc_2000.pkl (named by --iteration-file)"));
 }
 
@@ -211,10 +211,10 @@ TEST_CASE("GOPS: wrong JSON types name the key and the expected type") {
 TEST_CASE("GOPS: an apprfunc file that is not a torch zip is refused") {
   ScratchRun run(config_with(""), false);
   fs::create_directory(run.dir.path("apprfunc"));
-  fs::copy_file(test::fixture("legacy_format.pt"), run.dir.path("apprfunc/apprfunc_1.pkl"));
+  fs::copy_file(testing::fixture("legacy_format.pt"), run.dir.path("apprfunc/apprfunc_1.pkl"));
   CHECK_THROWS_WITH(read_gops_run(run.dir.path()),
                     Contains("apprfunc_1.pkl: legacy torch.save format"));
-  fs::copy_file(test::fixture("small_ok.safetensors"), run.dir.path("apprfunc/apprfunc_2.pkl"));
+  fs::copy_file(testing::fixture("small_ok.safetensors"), run.dir.path("apprfunc/apprfunc_2.pkl"));
   CHECK_THROWS_WITH(read_gops_run(run.dir.path()),
                     Contains("apprfunc_2.pkl: GOPS apprfunc files are torch.save zips"));
 }

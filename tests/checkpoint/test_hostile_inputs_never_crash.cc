@@ -46,7 +46,7 @@ std::vector<uint8_t> flipped(std::vector<uint8_t> bytes, std::mt19937& rng, int 
 }
 
 TEST_CASE("hostile: every prefix of a torch zip") {
-  const std::vector<uint8_t> file = test::read_bytes(test::fixture("mlp_state_dict.pt"));
+  const std::vector<uint8_t> file = testing::read_bytes(testing::fixture("mlp_state_dict.pt"));
   size_t accepted = 0;
   for (size_t n : prefix_lengths(file.size())) {
     const std::vector<uint8_t> prefix(file.begin(), file.begin() + static_cast<std::ptrdiff_t>(n));
@@ -57,7 +57,7 @@ TEST_CASE("hostile: every prefix of a torch zip") {
 }
 
 TEST_CASE("hostile: every prefix of a safetensors file") {
-  const std::vector<uint8_t> file = test::read_bytes(test::fixture("good.safetensors"));
+  const std::vector<uint8_t> file = testing::read_bytes(testing::fixture("good.safetensors"));
   for (size_t n : prefix_lengths(file.size())) {
     const std::vector<uint8_t> prefix(file.begin(), file.begin() + static_cast<std::ptrdiff_t>(n));
     CHECK_FALSE(survives([&] { read_safetensors(prefix, "prefix.safetensors"); }));
@@ -68,7 +68,7 @@ TEST_CASE("hostile: every prefix of data.pkl") {
   for (const char* name : {"mlp_state_dict.pt", "mlp_protocol4.pt", "views.pt"}) {
     std::vector<uint8_t> pickle;
     for (const auto& [entry, bytes] :
-         test::read_zip_entries(test::read_bytes(test::fixture(name)))) {
+         testing::read_zip_entries(testing::read_bytes(testing::fixture(name)))) {
       if (entry.size() >= 8 && entry.compare(entry.size() - 8, 8, "data.pkl") == 0) pickle = bytes;
     }
     REQUIRE_FALSE(pickle.empty());
@@ -82,7 +82,7 @@ TEST_CASE("hostile: random byte flips in whole files") {
   std::mt19937 rng(20240601);
   for (const char* name :
        {"mlp_state_dict.pt", "views.pt", "pytorch2_records.pt", "good.safetensors"}) {
-    const std::vector<uint8_t> file = test::read_bytes(test::fixture(name));
+    const std::vector<uint8_t> file = testing::read_bytes(testing::fixture(name));
     for (int round = 0; round < 600; ++round) {
       const std::vector<uint8_t> bytes = flipped(file, rng, 1 + round % 4);
       survives([&] { read_torch_zip(bytes, "flipped.pt"); });
@@ -96,7 +96,7 @@ TEST_CASE("hostile: random byte flips in whole files") {
 TEST_CASE("hostile: random flips inside data.pkl, re-zipped") {
   std::mt19937 rng(77);
   for (const char* name : {"mlp_state_dict.pt", "views.pt", "mlp_protocol4.pt", "batchnorm.pt"}) {
-    const auto entries = test::read_zip_entries(test::read_bytes(test::fixture(name)));
+    const auto entries = testing::read_zip_entries(testing::read_bytes(testing::fixture(name)));
     size_t pickle_index = entries.size();
     for (size_t i = 0; i < entries.size(); ++i) {
       if (entries[i].first.find("data.pkl") != std::string::npos) pickle_index = i;
@@ -108,7 +108,7 @@ TEST_CASE("hostile: random flips inside data.pkl, re-zipped") {
       const std::vector<uint8_t>& pickle = mutated[pickle_index].second;
       survives([&] { unpickle(pickle.data(), pickle.size(), "flipped.pkl"); });
       if (round % 4 == 0) {
-        const std::vector<uint8_t> zip = test::make_stored_zip(mutated);
+        const std::vector<uint8_t> zip = testing::make_stored_zip(mutated);
         survives([&] { read_torch_zip(zip, "flipped.pt"); });
       }
     }

@@ -20,13 +20,13 @@ PickleTree run(const std::string& bytes) {
 }
 
 TEST_CASE("hostile zip: GLOBAL posix system is refused with its name and offset") {
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("hostile_posix_system.pt")),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("hostile_posix_system.pt")),
                     Contains("hostile_posix_system.pt: data.pkl offset 0x2: pickle GLOBAL "
                              "'posix system' is not allowed (allowed: collections OrderedDict"));
 }
 
 TEST_CASE("hostile zip: STACK_GLOBAL builtins eval (protocol 4) is refused") {
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("hostile_stack_global.pt")),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("hostile_stack_global.pt")),
                     Contains("pickle GLOBAL 'builtins eval' is not allowed"));
 }
 

@@ -13,16 +13,16 @@ namespace {
 using Catch::Contains;
 
 TensorMap read_fixture(const std::string& name) {
-  return read_safetensors(read_file_bytes(test::fixture(name)), name);
+  return read_safetensors(read_file_bytes(testing::fixture(name)), name);
 }
 
 TEST_CASE("safetensors: every dtype, rank-0, empty, metadata, keys out of offset order") {
   const TensorMap tensors = read_fixture("good.safetensors");
-  test::check_matches_expected("good.safetensors", tensors);
+  testing::check_matches_expected("good.safetensors", tensors);
   CHECK(tensors.at("i64_scalar").shape.empty());
   CHECK(tensors.at("empty").values.empty());
   CHECK(tensors.at("c64").shape == std::vector<int64_t>{1, 2});
-  test::check_matches_expected("small_ok.safetensors", read_fixture("small_ok.safetensors"));
+  testing::check_matches_expected("small_ok.safetensors", read_fixture("small_ok.safetensors"));
 }
 
 TEST_CASE("safetensors: offsets must tile the buffer") {

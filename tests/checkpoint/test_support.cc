@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 namespace fs = std::filesystem;
 
@@ -160,4 +160,4 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> read_zip_entries(
   return entries;
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -11,7 +11,7 @@
 
 #include "tools/export/checkpoint/tensor.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 std::string fixture(const std::string& name);              // tests/checkpoint/fixtures/<name>
 std::string third_party_fixture(const std::string& name);  // tests/fixtures/third_party/<name>
@@ -48,4 +48,4 @@ std::vector<uint8_t> make_stored_zip(
 std::vector<std::pair<std::string, std::vector<uint8_t>>> read_zip_entries(
     const std::vector<uint8_t>& zip_bytes);
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

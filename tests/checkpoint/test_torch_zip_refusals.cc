@@ -13,7 +13,7 @@ using Catch::Contains;
 using namespace std::string_literals;
 
 CheckpointSource read_fixture(const std::string& name) {
-  return read_checkpoint(test::fixture(name));
+  return read_checkpoint(testing::fixture(name));
 }
 
 TEST_CASE("refused: legacy pre-1.6 torch.save format") {
@@ -27,14 +27,15 @@ TEST_CASE("refused: TorchScript archive") {
 }
 
 TEST_CASE("refused: a whole module holding what is not a module, tensor or plain value") {
-  test::ScratchDir dir;
+  testing::ScratchDir dir;
   // torch.save(model) where model.stats is a numpy array: refused by name, never imported.
   const std::string pickle =
       "\x80\x02"
       "c__main__\nNet\n)\x81}X\x05\x00\x00\x00stats"
       "cnumpy\nzeros\n)Rsb."s;
-  test::write_bytes(dir.path("numpy_attr.pt"),
-                    test::make_stored_zip({{"archive/data.pkl", {pickle.begin(), pickle.end()}}}));
+  testing::write_bytes(
+      dir.path("numpy_attr.pt"),
+      testing::make_stored_zip({{"archive/data.pkl", {pickle.begin(), pickle.end()}}}));
   CHECK_THROWS_WITH(read_checkpoint(dir.path("numpy_attr.pt")),
                     Contains("offset 0x1d: pickle GLOBAL 'numpy zeros' is not allowed") &&
                         Contains("numpy arrays are not supported"));
@@ -89,39 +90,39 @@ TEST_CASE("refused: non-empty tensor metadata and untyped storages") {
 }
 
 TEST_CASE("refused: PYTORCH1, tar, plain pickles, unknown and empty files") {
-  test::ScratchDir dir;
-  test::write_text(dir.path("pytorch1.pt"), "PYTORCH1 and then something");
+  testing::ScratchDir dir;
+  testing::write_text(dir.path("pytorch1.pt"), "PYTORCH1 and then something");
   CHECK_THROWS_WITH(read_checkpoint(dir.path("pytorch1.pt")), Contains("obsolete PyTorch"));
 
   std::vector<uint8_t> tar(1024, 0);
   std::memcpy(tar.data() + 257, "ustar", 5);
-  test::write_bytes(dir.path("old.tar"), tar);
+  testing::write_bytes(dir.path("old.tar"), tar);
   CHECK_THROWS_WITH(read_checkpoint(dir.path("old.tar")), Contains("PYTORCH1 / tar"));
 
-  test::write_bytes(dir.path("plain.pkl"), {0x80, 0x04, 0x95, 0, 0, 0, 0, 0, 0, 0, 0, '.'});
+  testing::write_bytes(dir.path("plain.pkl"), {0x80, 0x04, 0x95, 0, 0, 0, 0, 0, 0, 0, 0, '.'});
   CHECK_THROWS_WITH(read_checkpoint(dir.path("plain.pkl")), Contains("plain Python pickle"));
 
-  test::write_text(dir.path("notes.txt"), "hello world");
+  testing::write_text(dir.path("notes.txt"), "hello world");
   CHECK_THROWS_WITH(read_checkpoint(dir.path("notes.txt")),
                     Contains("not a recognised checkpoint (first bytes 68 65 6c 6c 6f 20 77 6f)"));
 
-  test::write_text(dir.path("empty.pt"), "");
+  testing::write_text(dir.path("empty.pt"), "");
   CHECK_THROWS_WITH(read_checkpoint(dir.path("empty.pt")), Contains("empty.pt: file is empty"));
   CHECK_THROWS_WITH(read_checkpoint(dir.path("absent.pt")), Contains("absent.pt: no such file"));
 }
 
 TEST_CASE("refused: a zip whose first entry has no folder") {
-  test::ScratchDir dir;
-  test::write_bytes(dir.path("flat.pt"),
-                    test::make_stored_zip({{"data.pkl", {0x80, 0x02, 'N', '.'}}}));
+  testing::ScratchDir dir;
+  testing::write_bytes(dir.path("flat.pt"),
+                       testing::make_stored_zip({{"data.pkl", {0x80, 0x02, 'N', '.'}}}));
   CHECK_THROWS_WITH(read_checkpoint(dir.path("flat.pt")),
                     Contains("first zip entry 'data.pkl' has no folder"));
 }
 
 TEST_CASE("refused: a zip without data.pkl") {
-  test::ScratchDir dir;
-  test::write_bytes(dir.path("nodata.pt"),
-                    test::make_stored_zip({{"archive/version", {'3', '\n'}}}));
+  testing::ScratchDir dir;
+  testing::write_bytes(dir.path("nodata.pt"),
+                       testing::make_stored_zip({{"archive/version", {'3', '\n'}}}));
   CHECK_THROWS_WITH(read_checkpoint(dir.path("nodata.pt")),
                     Contains("no record 'archive/data.pkl'"));
 }

@@ -10,8 +10,9 @@ namespace flipnet::tools {
 namespace {
 
 TEST_CASE("torch zip views: values equal PyTorch's contiguous copies") {
-  const TensorMap tensors = read_torch_zip(read_file_bytes(test::fixture("views.pt")), "views.pt");
-  test::check_matches_expected("views.pt", tensors);
+  const TensorMap tensors =
+      read_torch_zip(read_file_bytes(testing::fixture("views.pt")), "views.pt");
+  testing::check_matches_expected("views.pt", tensors);
 
   const Tensor& base = tensors.at("base");
   const Tensor& transposed = tensors.at("transposed");

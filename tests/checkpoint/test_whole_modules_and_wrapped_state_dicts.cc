@@ -17,8 +17,8 @@ using Catch::Contains;
 
 TEST_CASE("whole module: nn.Sequential reads as its state_dict(), with its classes") {
   // whole_module.pt is torch.save(mlp) of the model whose state dict is mlp_state_dict.pt.
-  const CheckpointSource source = read_checkpoint(test::fixture("whole_module.pt"));
-  test::check_matches_expected("mlp_state_dict.pt", source.tensors);
+  const CheckpointSource source = read_checkpoint(testing::fixture("whole_module.pt"));
+  testing::check_matches_expected("mlp_state_dict.pt", source.tensors);
   CHECK(source.entry == "whole module (torch.nn.modules.container Sequential)");
   REQUIRE(source.notes.size() == 1);
   CHECK_THAT(source.notes[0], Contains("read the whole module (torch.nn.modules.container "
@@ -35,7 +35,7 @@ TEST_CASE("whole module: nn.Sequential reads as its state_dict(), with its class
 }
 
 TEST_CASE("whole module: a user class (__main__ PolicyNet) stays a name") {
-  const CheckpointSource source = read_checkpoint(test::fixture("whole_module_user_class.pt"));
+  const CheckpointSource source = read_checkpoint(testing::fixture("whole_module_user_class.pt"));
   REQUIRE(source.tensors.size() == 2);
   CHECK(source.tensors.at("fc.weight").shape == std::vector<int64_t>{1, 2});
   CHECK(source.tensors.at("fc.bias").shape == std::vector<int64_t>{1});
@@ -44,18 +44,19 @@ TEST_CASE("whole module: a user class (__main__ PolicyNet) stays a name") {
 }
 
 TEST_CASE("wrapped: {'model': state_dict, 'epoch': 3} reads 'model' and says so") {
-  const CheckpointSource source = read_checkpoint(test::fixture("nested_training_checkpoint.pt"));
-  test::check_matches_expected("mlp_state_dict.pt", source.tensors);
+  const CheckpointSource source =
+      read_checkpoint(testing::fixture("nested_training_checkpoint.pt"));
+  testing::check_matches_expected("mlp_state_dict.pt", source.tensors);
   CHECK(source.entry == "key 'model'");
   REQUIRE(source.notes.size() == 1);
   CHECK_THAT(source.notes[0],
              Contains("took the state dict under key 'model'") && Contains("'epoch' (int)"));
   StateDictChoice by_key;
   by_key.key = "model";
-  CHECK(read_checkpoint(test::fixture("nested_training_checkpoint.pt"), "", by_key).entry ==
+  CHECK(read_checkpoint(testing::fixture("nested_training_checkpoint.pt"), "", by_key).entry ==
         "key 'model'");
   by_key.key = "epoch";
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("nested_training_checkpoint.pt"), "", by_key),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("nested_training_checkpoint.pt"), "", by_key),
                     Contains("--key epoch names no state dict or module") &&
                         Contains("the file holds 'model' (state dict, 4 tensors), 'epoch' (int)"));
 }
@@ -63,19 +64,19 @@ TEST_CASE("wrapped: {'model': state_dict, 'epoch': 3} reads 'model' and says so"
 TEST_CASE("wrapped: --key on a file without a wrapper, a safetensors file or a run is refused") {
   StateDictChoice choice;
   choice.key = "model";
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("mlp_state_dict.pt"), "", choice),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("mlp_state_dict.pt"), "", choice),
                     Contains("holds a plain state dict; leave --key out"));
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("whole_module.pt"), "", choice),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("whole_module.pt"), "", choice),
                     Contains("holds a whole module; leave --key out"));
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("good.safetensors"), "", choice),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("good.safetensors"), "", choice),
                     Contains("this is a safetensors file"));
-  CHECK_THROWS_WITH(read_checkpoint(test::fixture("gops_run_multi"), "", choice),
+  CHECK_THROWS_WITH(read_checkpoint(testing::fixture("gops_run_multi"), "", choice),
                     Contains("this is a GOPS run folder"));
 }
 
 TEST_CASE("wrapped: the recognition picks among several state dicts, or names them") {
   const std::vector<uint8_t> bytes =
-      read_file_bytes(test::fixture("nested_training_checkpoint.pt"));
+      read_file_bytes(testing::fixture("nested_training_checkpoint.pt"));
   StateDictChoice none;
   none.recognised = [](const std::string&, const TensorMap&) { return false; };
   CHECK_THROWS_WITH(read_torch_checkpoint(bytes, "n.pt", none),

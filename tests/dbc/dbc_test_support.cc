@@ -5,7 +5,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_parser.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 std::string production_dbc(const std::string& name) {
   return std::string(FLIPNET_THIRD_PARTY_FIXTURES) + "/dbc/" + name;
@@ -46,4 +46,4 @@ bool has_warning(const DbcDatabase& db, const std::string& part) {
   return false;
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -6,7 +6,7 @@
 
 #include "tools/dbc/dbc_model.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 // The DBC files in tests read are named "test.dbc" in messages.
 inline constexpr const char* kTestFile = "test.dbc";
@@ -25,4 +25,4 @@ const DbcSignal& signal_of(const DbcDatabase& db, const std::string& message_dot
 // True if some warning contains `part`.
 bool has_warning(const DbcDatabase& db, const std::string& part);
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

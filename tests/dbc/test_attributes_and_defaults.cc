@@ -8,7 +8,7 @@
 
 #include "tests/dbc/dbc_test_support.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 const std::string kMessages =
@@ -157,4 +157,4 @@ TEST_CASE("attributes: others are parsed and dropped, loose ends are warnings") 
         "test.dbc:20: BA_ for attribute 'NoDefinition', which no BA_DEF_ defines; read as written");
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

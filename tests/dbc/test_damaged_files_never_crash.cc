@@ -13,7 +13,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_parser.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 std::string read_text(const std::string& path) {
@@ -57,4 +57,4 @@ TEST_CASE("damage: truncations and changed bytes of a production file never cras
   CHECK(refused > 0);  // the damage was noticed, not always ignored
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -8,7 +8,7 @@
 #include "tools/dbc/dbc_lookup.h"
 #include "tools/dbc/dbc_reader.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 const std::string kText =
@@ -80,4 +80,4 @@ TEST_CASE("find_message: by name, decimal or hex id, and one id for two frames i
   CHECK_THROWS_WITH(find_message(db, "999"), "test.dbc: no message named or with id '999'");
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -8,7 +8,7 @@
 #include "tests/dbc/dbc_test_support.h"
 #include "tools/dbc/dbc_reader.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 TEST_CASE("ids: bit 31 marks an extended id and is not part of it") {
   const DbcDatabase db = parse(
@@ -113,4 +113,4 @@ TEST_CASE("frames: every production file's messages are where the text puts them
   for (const DbcMessage& message : esr.messages) CHECK(!message.pseudo_id);
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -7,7 +7,7 @@
 
 #include "tests/dbc/dbc_test_support.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 // Lines 1-4; a case's text starts at line 5.
@@ -126,4 +126,4 @@ TEST_CASE("malformed: the near text is cut and made printable") {
   CHECK(parse_error("BO_ 100 Msg: 8 ECU \x1b[31m\n").find("\\x1b") != std::string::npos);
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -9,7 +9,7 @@
 #include "tests/dbc/dbc_test_support.h"
 #include "tools/dbc/dbc_reader.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 TEST_CASE("mux: M, mN, mNM and SG_MUL_VAL_ ranges") {
   const DbcDatabase db = parse(
@@ -72,4 +72,4 @@ TEST_CASE("mux: the production files' multiplexed messages") {
   CHECK(signal_of(db, "UI_autopilotControl.UI_hovEnabled").mux_value == 0);
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

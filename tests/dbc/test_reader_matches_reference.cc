@@ -33,7 +33,7 @@
 #include "tests/dbc/dbc_test_support.h"
 #include "tools/dbc/dbc_reader.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 using nlohmann::json;
@@ -287,4 +287,4 @@ TEST_CASE("reference: what canmatrix gets wrong is read as the DBC text says") {
   CHECK(one_letter == std::set<std::string>{"c", "i", "l"});
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -13,7 +13,7 @@
 #include "tools/dbc/dbc_reader.h"
 #include "tools/dbc/dbc_signal_layout.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 // docs/can-codec.md's extraction formulas, written here independently of the reader: raw bits of an
@@ -157,4 +157,4 @@ TEST_CASE("numbers: the SG_ line's numbers are read exactly, in every spelling")
         "test.dbc:2: expected the maximum (a number) (near '1e999')");
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -12,7 +12,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_reader.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 namespace {
 
 const char* const kBom = "\xEF\xBB\xBF";
@@ -127,4 +127,4 @@ TEST_CASE("encoding: an unreadable file is an error naming it") {
   }
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

@@ -6,7 +6,7 @@
 
 #include "tests/dbc/dbc_test_support.h"
 
-namespace flipnet::tools::test {
+namespace flipnet::tools::testing {
 
 TEST_CASE("quirks: a missing semicolon before a keyword on a new line or at the end is a warning") {
   const DbcDatabase db = parse(
@@ -90,4 +90,4 @@ TEST_CASE("quirks: an empty file is an empty database") {
   CHECK(db.warnings.empty());
 }
 
-}  // namespace flipnet::tools::test
+}  // namespace flipnet::tools::testing

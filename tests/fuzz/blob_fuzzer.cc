@@ -43,7 +43,7 @@ void prepare_binding(const flipnet::BlobView& view, const flipnet::Model& model)
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  flipnet::fuzz::AlignedInput input(data, size);
+  flipnet::testing::AlignedInput input(data, size);
   flipnet::BlobView view;
   if (!flipnet::BlobView::open({input.data(), input.size()}, &view).ok()) return 0;
   flipnet::Model model;

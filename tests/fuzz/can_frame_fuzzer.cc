@@ -22,13 +22,13 @@
 
 namespace {
 
-using flipnet::fuzz::ByteReader;
+using flipnet::testing::ByteReader;
 namespace can = flipnet::can;
 
 // A shipped model's binding (FLIPNET_FUZZ_BINDING_BLOB: receive messages with E2E, and the
 // action message), opened once.
 struct ShippedBinding {
-  flipnet::fuzz::AlignedInput* bytes = nullptr;
+  flipnet::testing::AlignedInput* bytes = nullptr;
   flipnet::BlobView view;
   flipnet::Model model;
   can::IoBinding binding;
@@ -37,7 +37,7 @@ struct ShippedBinding {
     std::ifstream in(FLIPNET_FUZZ_BINDING_BLOB, std::ios::binary);
     const std::vector<uint8_t> file{std::istreambuf_iterator<char>(in),
                                     std::istreambuf_iterator<char>()};
-    bytes = new flipnet::fuzz::AlignedInput(file.data(), file.size());
+    bytes = new flipnet::testing::AlignedInput(file.data(), file.size());
     FLIPNET_FUZZ_REQUIRE(flipnet::BlobView::open({bytes->data(), bytes->size()}, &view).ok());
     FLIPNET_FUZZ_REQUIRE(flipnet::prepare_model(view, &model).ok());
     FLIPNET_FUZZ_REQUIRE(can::prepare_io_binding(view, model, &binding).ok());

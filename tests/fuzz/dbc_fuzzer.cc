@@ -10,7 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  flipnet::fuzz::expect_tool_error_or_success([&] {
+  flipnet::testing::expect_tool_error_or_success([&] {
     const flipnet::tools::DbcDatabase db = flipnet::tools::parse_dbc(text, "fuzz.dbc");
     (void)flipnet::tools::format_dbc_listing(db);
   });

@@ -19,7 +19,7 @@
 #include <sanitizer/asan_interface.h>
 #endif
 
-namespace flipnet::fuzz {
+namespace flipnet::testing {
 
 class AlignedInput {
  public:
@@ -82,7 +82,7 @@ class ByteReader {
 // tests report as a crash with this input.
 [[noreturn]] void property_failed(const char* what);
 
-}  // namespace flipnet::fuzz
+}  // namespace flipnet::testing
 
 #define FLIPNET_FUZZ_REQUIRE(condition) \
-  ((condition) ? (void)0 : ::flipnet::fuzz::property_failed(#condition " at " __FILE__))
+  ((condition) ? (void)0 : ::flipnet::testing::property_failed(#condition " at " __FILE__))

@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<uint8_t> bytes(data, data + size);
-  flipnet::fuzz::expect_tool_error_or_success([&] {
+  flipnet::testing::expect_tool_error_or_success([&] {
     const flipnet::tools::GopsConfig config =
         flipnet::tools::parse_gops_config(bytes, "fuzz/config.json");
     FLIPNET_FUZZ_REQUIRE(config.obs_dim > 0 && config.action_dim > 0);

@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto commas = static_cast<size_t>(std::count(text.begin(), text.begin() + first_line, ','));
   const size_t width = std::min<size_t>(commas + 1, 64);
   std::istringstream in(text);
-  flipnet::fuzz::expect_tool_error_or_success([&] {
+  flipnet::testing::expect_tool_error_or_success([&] {
     flipnet::tools::ObservationCsv csv(in, "fuzz.csv", width);
     std::vector<float> row;
     while (csv.next(row)) {

@@ -3,11 +3,11 @@
 
 #include "tests/fuzz/fuzz_input.h"
 
-namespace flipnet::fuzz {
+namespace flipnet::testing {
 
 void property_failed(const char* what) {
   std::fprintf(stderr, "fuzz property failed: %s\n", what);
   std::abort();
 }
 
-}  // namespace flipnet::fuzz
+}  // namespace flipnet::testing

@@ -6,7 +6,7 @@
 #include "tests/fuzz/fuzz_input.h"
 #include "tools/common/tool_error.h"
 
-namespace flipnet::fuzz {
+namespace flipnet::testing {
 
 template <typename Read>
 void expect_tool_error_or_success(Read read) {
@@ -17,4 +17,4 @@ void expect_tool_error_or_success(Read read) {
   }
 }
 
-}  // namespace flipnet::fuzz
+}  // namespace flipnet::testing

@@ -9,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<uint8_t> bytes(data, data + size);
-  flipnet::fuzz::expect_tool_error_or_success([&] {
+  flipnet::testing::expect_tool_error_or_success([&] {
     const flipnet::tools::TensorMap tensors = flipnet::tools::read_torch_zip(bytes, "fuzz.pt");
     for (const auto& [name, tensor] : tensors) {
       FLIPNET_FUZZ_REQUIRE(!name.empty());

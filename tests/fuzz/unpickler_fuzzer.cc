@@ -7,7 +7,7 @@
 #include "tools/export/checkpoint/pickle_machine.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  flipnet::fuzz::expect_tool_error_or_success([&] {
+  flipnet::testing::expect_tool_error_or_success([&] {
     const flipnet::tools::PickleTree tree = flipnet::tools::unpickle(data, size, "fuzz.pkl");
     FLIPNET_FUZZ_REQUIRE(flipnet::tools::pickle_kind_name(tree.root().kind) != nullptr);
   });

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 inline const char* bench_variable(const char* name, const char* fallback) {
   const char* value = std::getenv(name);
@@ -18,4 +18,4 @@ inline const char* classic_interface() {
   return bench_variable("CAN_BENCH_CLASSIC_IF", "vcan1");
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 namespace {
 
@@ -65,4 +65,4 @@ std::vector<LoggedFrame> parse_candump_output(const std::string& text) {
   return frames;
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 struct LoggedFrame {
   std::string interface;
@@ -26,4 +26,4 @@ bool parse_candump_line(const std::string& line, LoggedFrame* frame);
 // Every frame line of a whole output, in order.
 std::vector<LoggedFrame> parse_candump_output(const std::string& text);
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

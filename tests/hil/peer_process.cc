@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 namespace {
 
@@ -138,4 +138,4 @@ int run_peer(const std::vector<std::string>& argv, int timeout_ms, std::string* 
   return status;
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 class PeerProcess {
  public:
@@ -45,4 +45,4 @@ class PeerProcess {
 // start) and appends its output to *output when given.
 int run_peer(const std::vector<std::string>& argv, int timeout_ms, std::string* output = nullptr);
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -9,7 +9,7 @@
 
 #include "ports/linux/can_port_error.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 std::unique_ptr<CanSocket> open_port(const char* interface, const PortOptions& options) {
   auto port = std::make_unique<CanSocket>();
@@ -81,4 +81,4 @@ std::string cansend_text(const can::CanFrame& frame, bool bitrate_switch) {
   return text + hex_bytes(frame.data, frame.length);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

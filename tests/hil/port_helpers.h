@@ -10,7 +10,7 @@
 #include "ports/linux/can_socket.h"
 #include "runtime/can/can_frame.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 using linux_port::CanRxId;
 using linux_port::CanSocket;
@@ -39,4 +39,4 @@ std::vector<ReceivedCanFrame> receive_frames(CanSocket& port, size_t count, int 
 std::string cansend_text(const can::CanFrame& frame, bool bitrate_switch);
 std::string hex_bytes(const uint8_t* data, size_t size);
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -11,7 +11,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 TEST_CASE("a drain reads at most the bound per call and says when it reached it", "[faults]") {
   const char* iface = fd_interface();
@@ -82,4 +82,4 @@ TEST_CASE("a cangen -g 0 flood is counted as kernel drops, with no crash and no 
   CHECK(port->counters().rx_frames == received + 1);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

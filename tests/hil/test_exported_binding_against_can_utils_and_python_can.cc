@@ -26,7 +26,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
 using can::E2eP05Status;
@@ -289,4 +289,4 @@ TEST_CASE("the action frames reach candump -L with the expected bytes", "[bindin
   CHECK(port->counters().tx_frames == 4);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -7,7 +7,7 @@
 #include "tests/hil/bench_interfaces.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
 using linux_port::CanIoStatus;
@@ -72,4 +72,4 @@ TEST_CASE("a missing or non-CAN interface is refused by name", "[frames]") {
   CHECK(message_of(error).find("lo: not a CAN interface") == 0);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -9,7 +9,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
 using linux_port::CanBusState;
@@ -65,4 +65,4 @@ TEST_CASE("injected error frames drive the bus state: warning, passive, bus-off,
   CHECK(port->counters().rx_frames == 0);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -10,13 +10,13 @@
 #include "tests/hil/port_helpers.h"
 #include "tests/support/allocation_counter.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
+using flipnet::testing::start_counting_allocations;
+using flipnet::testing::stop_counting_allocations;
 using linux_port::CanIoStatus;
 using linux_port::CanLinkState;
-using testing::start_counting_allocations;
-using testing::stop_counting_allocations;
 
 int ip(const std::string& arguments) {
   return run_peer({"sh", "-c", "ip " + arguments}, 10000);
@@ -109,4 +109,4 @@ TEST_CASE("interface removed and created again: the port binds again with its fi
   CHECK(allocations == 0);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -13,7 +13,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 TEST_CASE("only the bound ids arrive from cansend: id width, remote frames and FD kept apart",
           "[frames]") {
@@ -84,4 +84,4 @@ TEST_CASE("frames from python-can arrive with FD and BRS flags and a CLOCK_MONOT
   CHECK(receive_frames(*port, 1, 200).empty());  // the unbound 0x124, sent last, stayed out
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

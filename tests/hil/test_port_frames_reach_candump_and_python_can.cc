@@ -9,7 +9,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
 struct Sent {
@@ -104,4 +104,4 @@ TEST_CASE("frames the port sends reach python-can with their id, format, BRS fla
   check_logged(parse_candump_output(python.output()));
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

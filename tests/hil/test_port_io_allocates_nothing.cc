@@ -7,7 +7,7 @@
 #include "tests/hil/port_helpers.h"
 #include "tests/support/allocation_counter.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 
 TEST_CASE("send and receive make no heap call after open", "[faults]") {
   PortOptions receiver_options;
@@ -32,4 +32,4 @@ TEST_CASE("send and receive make no heap call after open", "[faults]") {
   CHECK(received == 2000);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

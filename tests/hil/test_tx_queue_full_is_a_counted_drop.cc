@@ -10,7 +10,7 @@
 #include "tests/hil/peer_process.h"
 #include "tests/hil/port_helpers.h"
 
-namespace flipnet::hil {
+namespace flipnet::linux_port::testing {
 namespace {
 
 using linux_port::CanIoStatus;
@@ -85,4 +85,4 @@ TEST_CASE("a full socket send buffer (EAGAIN) is a counted drop and sending goes
   CHECK(port->counters().unexpected_errors == 0);
 }
 
-}  // namespace flipnet::hil
+}  // namespace flipnet::linux_port::testing

@@ -17,7 +17,7 @@
 #include "tools/ecu/ecu_options.h"
 #include "tools/ecu/event_reporter.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 namespace {
 
 namespace ecu = tools::ecu;
@@ -93,4 +93,4 @@ EcuLoopRun run_ecu_loop(const EcuLoopRunConfig& run_config) {
   return run;
 }
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

@@ -12,7 +12,7 @@
 #include "runtime/control/loop_statistics.h"
 #include "tests/realtime/sensor_feed.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 
 struct EcuLoopRunConfig {
   uint64_t periods = 100000;  // --duration-s is this many periods
@@ -37,4 +37,4 @@ struct EcuLoopRun {
 // The model is models/lane-keeping/flipnet.flip, the blob scripts/demo.sh runs.
 EcuLoopRun run_ecu_loop(const EcuLoopRunConfig& config);
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

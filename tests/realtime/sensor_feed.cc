@@ -4,7 +4,7 @@
 #include "runtime/can/e2e_profile05.h"
 #include "runtime/can/signal_codec.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 
 size_t SensorFeed::receive(Span<control::ReceivedFrame> out, bool* more) {
   ++receive_calls_;
@@ -47,4 +47,4 @@ void SensorFeed::fill(uint32_t message, control::ReceivedFrame* out) {
   out->received_ns = linux_port::monotonic_ns();
 }
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

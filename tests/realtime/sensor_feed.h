@@ -12,7 +12,7 @@
 #include "runtime/can/io_binding.h"
 #include "runtime/control/can_transport.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 
 class SensorFeed final : public control::CanTransport {
  public:
@@ -34,4 +34,4 @@ class SensorFeed final : public control::CanTransport {
   uint8_t counters_[blob::kMaxIoMessages] = {};  // E2E counter per message
 };
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

@@ -7,7 +7,7 @@
 
 #include "tests/realtime/ecu_loop_run.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 namespace {
 
 struct Violation {
@@ -51,4 +51,4 @@ TEST_CASE("a heap call and a fresh page inside flipnet-ecu's loop are counted",
   CHECK(run.page_faults_after_warmup >= 1);
 }
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

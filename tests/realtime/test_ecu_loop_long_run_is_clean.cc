@@ -8,7 +8,7 @@
 
 #include "tests/realtime/ecu_loop_run.h"
 
-namespace flipnet::realtime_testing {
+namespace flipnet::tools::ecu::testing {
 
 TEST_CASE("flipnet-ecu's loop makes no heap call after init and takes no page fault after warm-up",
           "[realtime][ecu_loop]") {
@@ -45,4 +45,4 @@ TEST_CASE("flipnet-ecu's loop makes no heap call after init and takes no page fa
   CHECK(run.page_faults_after_warmup == 0);
 }
 
-}  // namespace flipnet::realtime_testing
+}  // namespace flipnet::tools::ecu::testing

@@ -4,9 +4,9 @@
 
 #include "tests/hil/candump_line.h"
 
-using flipnet::hil::LoggedFrame;
-using flipnet::hil::parse_candump_line;
-using flipnet::hil::parse_candump_output;
+using flipnet::linux_port::testing::LoggedFrame;
+using flipnet::linux_port::testing::parse_candump_line;
+using flipnet::linux_port::testing::parse_candump_output;
 
 TEST_CASE("candump -L lines give id, width, FD flags, remote, error and bytes") {
   LoggedFrame f;
