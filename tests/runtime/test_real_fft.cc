@@ -133,6 +133,13 @@ struct WorstErrors {
 };
 WorstErrors worst[RealFftTestAccess::kAlgorithms + 1];
 
+// The larger of `so_far` and `error`, a NaN winning and staying: std::fmax would drop a NaN
+// error, so a transform writing NaN would pass. (GCC 12 for aarch64 also stops with an internal
+// compiler error vectorising std::fmax reductions over float data at -O3.)
+double worse(double so_far, double error) {
+  return std::isnan(error) || error > so_far ? error : so_far;
+}
+
 void note(double error, uint32_t n, double* worst_error, uint32_t* worst_n) {
   if (error > *worst_error) {
     *worst_error = error;
@@ -167,8 +174,8 @@ void check_length(uint32_t n, int algorithm) {
   signal_norm = std::sqrt(signal_norm);
   double error = 0;
   for (uint32_t k = 0; k < bins; ++k) {
-    error = std::fmax(
-        error, std::hypot(spectrum[k].re - reference[k].re, spectrum[k].im - reference[k].im));
+    error = worse(error,
+                  std::hypot(spectrum[k].re - reference[k].re, spectrum[k].im - reference[k].im));
   }
   error /= signal_norm;
   note(error, n, &w.forward, &w.forward_n);
@@ -180,7 +187,7 @@ void check_length(uint32_t n, int algorithm) {
   for (uint32_t j = n; j < n + 4; ++j) REQUIRE(back[j] == -7.0f);
   error = 0;
   for (uint32_t j = 0; j < n; ++j)
-    error = std::fmax(error, std::fabs(back[j] - static_cast<double>(n) * x[j]));
+    error = worse(error, std::fabs(back[j] - static_cast<double>(n) * x[j]));
   error /= n * signal_norm;
   note(error, n, &w.round_trip, &w.round_trip_n);
   CHECK(error <= kTolerance);
@@ -203,7 +210,7 @@ void check_length(uint32_t n, int algorithm) {
   for (uint32_t j = n; j < n + 4; ++j) REQUIRE(out[j] == -7.0f);
   const std::vector<double> expected = naive_c2r(input, n);
   error = 0;
-  for (uint32_t j = 0; j < n; ++j) error = std::fmax(error, std::fabs(out[j] - expected[j]));
+  for (uint32_t j = 0; j < n; ++j) error = worse(error, std::fabs(out[j] - expected[j]));
   error /= l2_norm(expected);
   note(error, n, &w.inverse, &w.inverse_n);
   CHECK(error <= kTolerance);
