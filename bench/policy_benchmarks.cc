@@ -1,5 +1,6 @@
-// The whole Policy::step of the committed benchmark models (models/benchmark, the issue's
-// table), loaded as the product tools load them, on their recorded observation stream cycled.
+// The whole Policy::step of the committed benchmark models (models/benchmark, the table of
+// docs/performance.md), loaded as the product tools load them, on their recorded observation
+// stream cycled.
 // Checked once: self-test, then the recorded stream against PyTorch's float64 actions.
 #include <benchmark/benchmark.h>
 

@@ -6,8 +6,8 @@
 # with AddressSanitizer and UndefinedBehaviorSanitizer and runs every test once more. Each
 # stage's time is printed at the end.
 # Usage: scripts/test.sh [--no-targets] [--armhf] [--no-hardening] [--no-sanitize]
-#   (CI runs it without options; --armhf adds the armhf cross build, ~13 min, which CI's time no
-#   longer holds since the hardening stages came in)
+#   (CI runs it without options; --armhf adds the armhf cross build, ~13 min, which does not fit
+#   in CI's 45 minutes beside the hardening stages: docs/targets.md)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 sanitize=1

@@ -50,7 +50,7 @@ TensorMap gops_mlp_tensors(uint32_t obs_dim, const std::vector<int>& hidden, uin
 
 CheckpointSource source_of(TensorMap tensors, const std::string& format = "safetensors");
 
-// A GOPS config.json as helper-1's reader returns it, matching gops_mlp_tensors.
+// A GOPS config.json as read_gops_config returns it, matching gops_mlp_tensors.
 GopsConfig gops_config(const std::string& func_type, uint32_t obs_dim,
                        const std::vector<int>& hidden, uint32_t action_dim);
 

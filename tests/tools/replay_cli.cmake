@@ -72,7 +72,7 @@ if(NOT line_count EQUAL 2)
   message(FATAL_ERROR "expected 2 action rows, got '${first}'")
 endif()
 
-# A device is written in place, never replaced by a renamed file (that once turned /dev/null
+# A device is written in place, never replaced by a renamed file (which would turn /dev/null
 # into a regular file).
 execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/good.csv" --output /dev/null
   RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -20,8 +20,8 @@ struct Histogram {
 
 // The bin width: p99.9 / 100 rounded up to 1, 2 or 5 x 10^k ns (at least 1 ns), so the bulk of
 // a run spans about a hundred bins: 0.1 us bins for a p99.9 of 5 to 10 us. p99.9 is capped at
-// 2 x p50 (the jitter target): past it the tail is outliers (a shared machine), and
-// bins sized by them would put the whole bulk in one or two.
+// 2 x p50 (the jitter target of docs/performance.md): past it the tail is outliers (a shared
+// machine), and bins sized by them would put the whole bulk in one or two.
 int64_t auto_bin_ns(int64_t p50_ns, int64_t p999_ns);
 
 // Bins from 0 up to the largest sample, at most kMaxHistogramBins of them.
