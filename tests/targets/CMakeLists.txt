@@ -5,10 +5,10 @@
 # Every build type builds on every target: the host build configures the host and each cross
 # target whose compiler is installed once per build type, and builds test_runtime there (the
 # runtime and its tests; a whole build of each would take too long for CI). RelWithDebInfo is
-# left out, as the presets build it. GCC 12 for aarch64 crashes at -O3 on code that -O2 compiles
-# fine, such as a vectorised std::fmax reduction over float data, so only building each type
-# shows that it builds.
-if(NOT CMAKE_CROSSCOMPILING)
+# left out, as the presets build it; so is the sanitizer build, which would build the same again.
+# GCC 12 for aarch64 crashes at -O3 on code that -O2 compiles fine, such as a vectorised
+# std::fmax reduction over float data, so only building each type shows that it builds.
+if(NOT CMAKE_CROSSCOMPILING AND NOT FLIPNET_SANITIZE)
   set(build_type_targets "host|")
   foreach(triple aarch64-linux-gnu arm-linux-gnueabihf)
     find_program(cross_compiler_${triple} ${triple}-g++)
