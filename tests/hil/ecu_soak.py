@@ -55,8 +55,9 @@ STATES = {0: "INIT", 1: "WARMUP", 2: "RUN", 3: "DEGRADED", 4: "STOPPED"}
 # ECU timing. The trigger timeout (period) is longer than the stale limit, so every timeout cycle
 # has a stale input and is a fault: no cycle in RUN sends the safe action except a deadline miss.
 # Both lie far above the guest stalls (40-50 ms in CI, over 100 ms on a loaded host), which would
-# otherwise end a lock-step exchange in a timeout cycle that no fault caused; a stall past them (up to 1.5 s seen) gives a stale timeout cycle, a timing fault, which
-# the per-fault checks below tell from the fault's own kind. The deadline, 100 ms from the
+# otherwise end a lock-step exchange in a timeout cycle that no fault caused; a stall past them
+# (up to 1.5 s seen) gives a stale timeout cycle, a timing fault, which the per-fault checks below
+# tell from the fault's own kind. The deadline, 100 ms from the
 # trigger frame's arrival: each miss is accounted for exactly; the miss limit is out of reach, so
 # that misses never turn the state.
 PERIOD_US = 500000
