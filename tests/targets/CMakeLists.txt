@@ -30,7 +30,7 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT FLIPNET_SANITIZE)
       COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/build_types/${name} -DTOOLCHAIN=${toolchain}
         "-DBUILD_TYPES=Debug|Release|MinSizeRel" -DBUILD_TARGETS=test_runtime
-        -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+        -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} "-DGENERATOR=${CMAKE_GENERATOR}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_build_types_compile.cmake)
     set_tests_properties(targets.every_build_type_builds.${name} PROPERTIES
       LABELS targets PROCESSORS 2 TIMEOUT 1800)

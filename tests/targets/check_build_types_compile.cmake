@@ -1,12 +1,13 @@
 # Configures SOURCE_DIR for one target (TOOLCHAIN, empty for the host) once per build type in
 # BUILD_TYPES, each in WORK/<type> with tests on and warnings as errors, and builds BUILD_TARGETS
 # there, with the flags a user who picks that build type gets.
-# Variables: SOURCE_DIR, WORK, TOOLCHAIN, BUILD_TYPES and BUILD_TARGETS ("|"-separated), LAUNCHER
-# (optional, e.g. ccache).
+# Variables: SOURCE_DIR, WORK, TOOLCHAIN, BUILD_TYPES and BUILD_TARGETS ("|"-separated), GENERATOR
+# (the calling build's, so that nothing the machine lacks is asked for), LAUNCHER (optional, e.g.
+# ccache).
 string(REPLACE "|" ";" build_types "${BUILD_TYPES}")
 string(REPLACE "|" ";" build_targets "${BUILD_TARGETS}")
-if(NOT build_types OR NOT build_targets)
-  message(FATAL_ERROR "check_build_types_compile: BUILD_TYPES and BUILD_TARGETS must name something")
+if(NOT build_types OR NOT build_targets OR NOT GENERATOR)
+  message(FATAL_ERROR "check_build_types_compile: BUILD_TYPES, BUILD_TARGETS and GENERATOR must name something")
 endif()
 set(toolchain_flag "")
 set(target_name "the host")
@@ -21,7 +22,7 @@ endif()
 
 foreach(type IN LISTS build_types)
   set(dir "${WORK}/${type}")
-  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${dir} -G Ninja ${toolchain_flag}
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${dir} -G ${GENERATOR} ${toolchain_flag}
       -DCMAKE_BUILD_TYPE=${type} -DFLIPNET_WERROR=ON -DFLIPNET_BUILD_TESTS=ON ${launcher_flags}
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT result EQUAL 0)
