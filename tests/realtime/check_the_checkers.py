@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""The real-time rule checkers refuse what breaks their rule: each runs on a small tree or object
-written here to break it, and must fail and name every offence (and nothing hidden in comments or
-strings). Exit status 1 if a checker misses one.
+"""The real-time rule checkers and the layering checker refuse what breaks their rule: each runs
+on a small tree or object written here to break it, and must fail and name every offence (and
+nothing hidden in comments or strings); the layering checker must also pass a tree that keeps its
+table. Exit status 1 if a checker misses one.
 Usage: check_the_checkers.py --cxx CXX --nm NM [--objdump OBJDUMP] --work DIR"""
 import argparse
 import pathlib
+import shutil
 import subprocess
 import sys
 
@@ -72,6 +74,92 @@ def expect(failures, what, command, must_name, must_not_name=()):
             failures.append(f"{what}: reported {name}, which is hidden from the compiler")
 
 
+# A tree in the shape of the repository and its layering table: `upper` may include `lower`,
+# one file of `plumbing` may include `lower`, and `unused` is allowed an edge it never takes.
+LAYERING_TABLE = """# layers
+<!-- layering:begin -->
+| Folder | May include | Why |
+|---|---|---|
+| `runtime` | — | |
+| `runtime/lower` | `runtime` | |
+| `tools/upper` | `runtime/lower`, `runtime` | |
+| `tools/plumbing` | — | |
+| `tools/plumbing/blob_buffer.h` | `runtime` | |
+| `tools/unused` | `runtime` | |
+| `tools/gone` | — | |
+<!-- layering:end -->
+"""
+LAYERED_FILES = {
+    "runtime/base.h": "#include <cstdint>\n",
+    "runtime/lower/codec.h": '#include "runtime/base.h"\n',
+    "tools/upper/main.cc": '#include "runtime/lower/codec.h"\n#include <runtime/base.h>\n'
+                           '#include "helper.h"\n',
+    "tools/upper/helper.h": "",
+    "tools/plumbing/blob_buffer.h": '#include "runtime/base.h"\n',
+    "tools/plumbing/file_io.cc": '#include "tools/plumbing/blob_buffer.h"\n',
+    "tools/unused/tool.cc": "#include <vector>\n",
+}
+# Each wrong edge: the line added to the file, the header it names from the root, and the rule it
+# breaks (the checker must give all three, and the line's number).
+WRONG_EDGES = {
+    "runtime/base.h": ('#include "runtime/lower/codec.h"', "runtime/lower/codec.h",
+                       "runtime may not include runtime/lower/"),
+    "runtime/tables.h": ('#include "lower/codec.h"', "runtime/lower/codec.h",
+                         "runtime may not include runtime/lower/"),
+    "tools/plumbing/file_io.cc": ('#include "runtime/base.h"', "runtime/base.h",
+                                  "tools/plumbing may not include runtime/"),
+    "tools/upper/helper.h": ("#include <tools/plumbing/blob_buffer.h>",
+                             "tools/plumbing/blob_buffer.h",
+                             "tools/upper may not include tools/plumbing/"),
+    "tools/unused/tool.cc": ('#include "tests/missing/helper.h"', "tests/missing/helper.h",
+                             "tools/unused may not include tests/missing/"),
+}
+
+
+def write_tree(root, files):
+    for name, text in files.items():
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(text)
+
+
+def check_layering_checker(failures, work):
+    checker = [sys.executable, str(HERE / "check_layering.py")]
+    good = work / "layered"
+    if good.exists():
+        shutil.rmtree(good)
+    write_tree(good, LAYERED_FILES)
+    (good / "tools/gone/gone.h").parent.mkdir(parents=True)
+    (good / "tools/gone/gone.h").write_text("")
+    (good / "table.md").write_text(LAYERING_TABLE.replace("| `tools/unused` | `runtime` |",
+                                                          "| `tools/unused` | — |"))
+    rc, out = run(checker + [str(good), str(good / "table.md")])
+    if rc != 0:
+        failures.append(f"check_layering.py: refused a tree that keeps its table:\n{out}")
+
+    bad = work / "layered_badly"
+    if bad.exists():
+        shutil.rmtree(bad)
+    files = dict(LAYERED_FILES)
+    offences = []
+    for name, (line, target, rule) in WRONG_EDGES.items():
+        number = len(files.get(name, "").splitlines()) + 1
+        files[name] = files.get(name, "") + line + "\n"
+        offences.append(f'{name}:{number}: #include "{target}": {rule}')
+    files["tools/upper/main.cc"] += ('// #include "tests/hidden_in_comment/x.h"\n'
+                                     'const char* s = "#include \\"tests/hidden_in_string/x.h\\"";\n'
+                                     '/*\n#include "tests/hidden_in_block/x.h"\n*/\n'
+                                     'const char* r = R"(\n#include "tests/hidden_in_raw/x.h"\n)";\n')
+    files["tools/stray/stray.cc"] = '#include "runtime/base.h"\n'
+    write_tree(bad, files)
+    (bad / "table.md").write_text(LAYERING_TABLE)
+    expect(failures, "check_layering.py", checker + [str(bad), str(bad / "table.md")],
+           offences +
+           ["tools/stray/: a source folder with no row",
+            "`tools/gone` has a row but is no folder",
+            "`tools/unused` -> `runtime` is allowed but no #include uses it"],
+           ["hidden_in"])
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--cxx", required=True)
@@ -128,6 +216,8 @@ def main():
     expect(failures, "check_runtime_symbols.py --rule exceptions (-fno-exceptions)",
            symbols + ["--rule", "exceptions", str(work / "bad_at.cc.o")],
            ["std::__throw_out_of_range_fmt"])
+
+    check_layering_checker(failures, work)
 
     for failure in failures:
         print(failure)
