@@ -6,9 +6,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "runtime/can/e2e_profile05.h"
-#include "runtime/can/signal_layout.h"
-
 namespace flipnet::blob {
 
 constexpr char kMagic[8] = {'F', 'L', 'I', 'P', 'N', 'E', 'T', '\0'};
@@ -52,7 +49,7 @@ enum class SectionKind : uint32_t {
   kLayers = 2,        // LayerRecord[count]
   kTensors = 3,       // TensorRecord[count], a directory into kWeights
   kWeights = 4,       // raw tensor data
-  kIo = 5,            // the CAN binding: IoHeader, MessageRecord[], SignalRecord[], name table
+  kIo = 5,            // the CAN binding: records in runtime/can/io_section_format.h
                       // (required: an older runtime that cannot honour it refuses the blob)
   kMetadata = 0x8001  // UTF-8 "key=value\n" lines for people (source, hash, exporter version)
 };
@@ -162,64 +159,6 @@ struct TensorRecord {
   uint32_t offset;  // from the blob start, inside kWeights, multiple of kAlignment
   uint32_t bytes;   // rows * cols * element size
 };
-
-// --- kIo: the CAN binding (docs/blob-format.md, docs/can-binding.md) ---------------------------
-// Caps that keep the ECU's receive lookup and state tables fixed-size (runtime/can/).
-constexpr uint32_t kMaxIoMessages = 64;
-constexpr uint32_t kMaxIoSignals = 256;
-
-// The name table that may follow the SignalRecords: NUL-terminated names of printable ASCII
-// (0x21..0x7E, which holds the DBC identifier charset), for diagnostics and for naming a message
-// on a command line. Its first byte is NUL, so name_offset 0 always means "no name" and a record
-// left unnamed beside named ones is caught instead of aliasing the first name.
-constexpr uint8_t kFirstNameChar = 0x21;
-constexpr uint8_t kLastNameChar = 0x7E;
-
-enum class IoDirection : uint8_t { kReceive = 0, kTransmit = 1 };
-enum class E2eProfile : uint8_t { kNone = 0, kProfile05 = 5 };
-
-struct IoHeader {
-  uint32_t message_count;  // MessageRecords that follow, 1..kMaxIoMessages
-  uint32_t signal_count;   // SignalRecords after them, 1..kMaxIoSignals
-  uint32_t obs_count;      // receive signals: must equal obs_dim
-  uint32_t action_count;   // transmit signals: must equal action_dim
-  // Bytes of the name table after the SignalRecords; 0 = no names (every name_offset is 0).
-  uint32_t name_table_bytes;
-  uint32_t reserved[3];
-};
-
-struct MessageRecord {
-  uint32_t id;             // offset 0: the identifier alone, as CanFrame::id
-  uint8_t extended;        // offset 4: 1 = 29-bit identifier
-  uint8_t fd;              // offset 5: 1 = CAN FD frame
-  uint8_t length;          // offset 6: payload bytes, valid for classic/FD
-  uint8_t direction;       // offset 7: IoDirection
-  uint32_t cycle_time_ms;  // offset 8: DBC GenMsgCycleTime, 0 = unknown
-  uint32_t timeout_ms;     // offset 12: receive: data older than this is stale (> 0); send: 0
-  uint8_t e2e_profile;     // offset 16: E2eProfile
-  uint8_t reserved0[3];
-  can::E2eP05Config e2e;  // offset 20: with kProfile05, else all zero
-  uint32_t first_signal;  // offset 28: this message's signals are [first, first + count)
-  uint32_t signal_count;  // offset 32: >= 1
-  uint32_t name_offset;   // offset 36: the DBC message name in the name table (0 = no names)
-};
-
-struct SignalRecord {
-  can::SignalLayout layout;  // offset 0
-  uint32_t message_index;    // offset 40: the MessageRecord carrying it
-  uint32_t model_index;      // offset 44: observation index (receive) or action index (send)
-  uint32_t name_offset;      // offset 48: the DBC signal name in the name table (0 = no names)
-  uint32_t reserved;
-};
-
-static_assert(sizeof(IoHeader) == 32 && offsetof(IoHeader, name_table_bytes) == 16,
-              "I/O header layout");
-static_assert(sizeof(MessageRecord) == 40 && offsetof(MessageRecord, e2e) == 20 &&
-                  offsetof(MessageRecord, name_offset) == 36,
-              "message record layout");
-static_assert(sizeof(SignalRecord) == 56 && offsetof(SignalRecord, message_index) == 40 &&
-                  offsetof(SignalRecord, name_offset) == 48,
-              "signal record layout");
 
 static_assert(sizeof(Header) == 64, "blob header layout");
 static_assert(sizeof(SectionRecord) == 16, "section record layout");

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
-#include "runtime/blob_format.h"
 #include "runtime/blob_view.h"
+#include "runtime/can/io_section_format.h"
 #include "runtime/model.h"
 #include "runtime/status.h"
 

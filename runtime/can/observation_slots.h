@@ -6,10 +6,10 @@
 
 #include <cstdint>
 
-#include "runtime/blob_format.h"
 #include "runtime/can/can_frame.h"
 #include "runtime/can/e2e_profile05.h"
 #include "runtime/can/io_binding.h"
+#include "runtime/can/io_section_format.h"
 #include "runtime/span.h"
 #include "runtime/status.h"
 

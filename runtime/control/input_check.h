@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "runtime/blob_format.h"
 #include "runtime/can/io_binding.h"
+#include "runtime/can/io_section_format.h"
 #include "runtime/can/observation_slots.h"
 #include "runtime/status.h"
 

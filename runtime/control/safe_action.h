@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "runtime/blob_format.h"
+#include "runtime/can/io_section_format.h"
 #include "runtime/span.h"
 
 namespace flipnet::control {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/blob_format.h"
+#include "runtime/can/io_section_format.h"
 #include "tools/dbc/dbc_model.h"
 #include "tools/export/can_binding_flags.h"
 #include "tools/export/can_bound_signal.h"

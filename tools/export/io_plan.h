@@ -1,11 +1,11 @@
-// The CAN binding as the blob will hold it (the kIo section of runtime/blob_format.h): the
+// The CAN binding as the blob will hold it (the kIo section, runtime/can/io_section_format.h): the
 // records and the DBC names that go into the section's name table.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "runtime/blob_format.h"
+#include "runtime/can/io_section_format.h"
 
 namespace flipnet::tools {
 

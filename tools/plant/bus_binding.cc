@@ -3,7 +3,7 @@
 #include <cctype>
 #include <map>
 
-#include "runtime/blob_format.h"
+#include "runtime/can/io_section_format.h"
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_error.h"
 #include "tools/dbc/dbc_lookup.h"
