@@ -18,5 +18,6 @@ target_compile_options(test_checkpoint PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_checkpoint PRIVATE
   FLIPNET_CHECKPOINT_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   FLIPNET_THIRD_PARTY_FIXTURES="${FLIPNET_THIRD_PARTY_FIXTURES}")
-target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint libzip::zip flipnet_catch_main)
+target_link_libraries(test_checkpoint PRIVATE flipnet_checkpoint flipnet_tool_files libzip::zip
+  flipnet_catch_main)
 catch_discover_tests(test_checkpoint WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "tests/checkpoint/test_support.h"
+#include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/checkpoint_reader.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/checkpoint/sha256_hex.h"
 
 namespace flipnet::tools {

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "tests/checkpoint/test_support.h"
+#include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/checkpoint/safetensors_file.h"
 
 namespace flipnet::tools {

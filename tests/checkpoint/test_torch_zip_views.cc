@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "tests/checkpoint/test_support.h"
-#include "tools/export/checkpoint/file_bytes.h"
+#include "tools/common/file_bytes.h"
 #include "tools/export/checkpoint/torch_checkpoint.h"
 
 namespace flipnet::tools {

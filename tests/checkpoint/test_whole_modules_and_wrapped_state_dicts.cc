@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include "tests/checkpoint/test_support.h"
+#include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/checkpoint_reader.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/checkpoint/torch_checkpoint.h"
 
 namespace flipnet::tools {

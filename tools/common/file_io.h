@@ -1,5 +1,5 @@
 // Files for the host tool: writes that never leave a half-written output and never replace an
-// existing one unless asked (--force). Whole-file reads are read_file_bytes (checkpoint/).
+// existing one unless asked (--force). Whole-file reads are read_file_bytes (file_bytes.h).
 #pragma once
 
 #include <cstdint>

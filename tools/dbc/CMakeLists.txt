@@ -22,8 +22,9 @@ add_library(flipnet_dbc STATIC
 )
 target_include_directories(flipnet_dbc PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_dbc PRIVATE ${FLIPNET_WARNINGS})
-# read_file_bytes, is_valid_utf8 and printable come from the checkpoint readers.
-target_link_libraries(flipnet_dbc PUBLIC flipnet_checkpoint)
+# read_file_bytes, is_valid_utf8 and printable are the tools' own (tools/common): no libzip or
+# OpenSSL here.
+target_link_libraries(flipnet_dbc PRIVATE flipnet_tool_files flipnet_printable_text)
 
 if(FLIPNET_BUILD_HOST_TOOLS)
   add_executable(flipnet-dbc main.cc)

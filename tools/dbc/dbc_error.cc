@@ -1,7 +1,7 @@
 #include "tools/dbc/dbc_error.h"
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 

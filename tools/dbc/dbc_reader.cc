@@ -2,8 +2,8 @@
 
 #include <vector>
 
+#include "tools/common/file_bytes.h"
 #include "tools/dbc/dbc_parser.h"
-#include "tools/export/checkpoint/file_bytes.h"
 
 namespace flipnet::tools {
 

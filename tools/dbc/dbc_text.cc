@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "tools/export/checkpoint/printable_text.h"
+#include "tools/common/printable_text.h"
 
 namespace flipnet::tools {
 

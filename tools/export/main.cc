@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "tools/common/file_bytes.h"
 #include "tools/common/file_io.h"
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
 #include "tools/export/activation_names.h"
 #include "tools/export/c_array.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"
 #include "tools/export/inspect.h"

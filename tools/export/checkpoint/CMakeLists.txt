@@ -12,13 +12,11 @@ add_library(flipnet_checkpoint STATIC
   checkpoint_format.cc
   checkpoint_reader.cc
   element_type.cc
-  file_bytes.cc
   gops_run.cc
   module_state_dict.cc
   pickle_globals.cc
   pickle_machine.cc
   pickle_torch_args.cc
-  printable_text.cc
   safetensors_file.cc
   sha256_hex.cc
   state_dict_entry.cc
@@ -30,4 +28,4 @@ target_include_directories(flipnet_checkpoint PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_checkpoint PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(flipnet_checkpoint
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE libzip::zip OpenSSL::Crypto)
+  PRIVATE flipnet_tool_files flipnet_printable_text libzip::zip OpenSSL::Crypto)

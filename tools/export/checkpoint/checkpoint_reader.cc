@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
+#include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/checkpoint_format.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/checkpoint/safetensors_file.h"
 #include "tools/export/checkpoint/sha256_hex.h"
 #include "tools/export/checkpoint/torch_checkpoint.h"

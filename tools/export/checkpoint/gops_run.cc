@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/checkpoint_format.h"
-#include "tools/export/checkpoint/file_bytes.h"
 #include "tools/export/checkpoint/torch_checkpoint.h"
 
 namespace flipnet::tools {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {

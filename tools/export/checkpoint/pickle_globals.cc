@@ -2,8 +2,8 @@
 
 #include <cctype>
 
+#include "tools/common/printable_text.h"
 #include "tools/export/checkpoint/element_type.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/pickle_globals.h"
 #include "tools/export/checkpoint/pickle_torch_args.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {

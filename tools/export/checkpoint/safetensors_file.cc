@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/element_type.h"
-#include "tools/export/checkpoint/printable_text.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 
 namespace flipnet::tools {

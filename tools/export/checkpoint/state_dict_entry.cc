@@ -2,8 +2,8 @@
 
 #include <set>
 
+#include "tools/common/printable_text.h"
 #include "tools/export/checkpoint/module_state_dict.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {

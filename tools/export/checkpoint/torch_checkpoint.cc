@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <map>
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/element_type.h"
 #include "tools/export/checkpoint/module_state_dict.h"
 #include "tools/export/checkpoint/pickle_machine.h"
-#include "tools/export/checkpoint/printable_text.h"
 #include "tools/export/checkpoint/state_dict_entry.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 #include "tools/export/checkpoint/zip_archive.h"

@@ -4,8 +4,8 @@
 
 #include <set>
 
+#include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/checkpoint/printable_text.h"
 
 namespace flipnet::tools {
 namespace {

@@ -1,4 +1,4 @@
-#include "tools/export/checkpoint/printable_text.h"
+#include "tools/common/printable_text.h"
 
 namespace flipnet::tools {
 

@@ -1,5 +1,6 @@
-// Reads a whole checkpoint into memory once: the readers parse and the SHA-256 hashes the very
-// same bytes, so a file changing underneath cannot make the hash describe something else.
+// Reads a whole input file (a checkpoint, a DBC) into memory once: the checkpoint readers parse and
+// the SHA-256 hashes the very same bytes, so a file changing underneath cannot make the hash
+// describe something else.
 #pragma once
 
 #include <cstdint>

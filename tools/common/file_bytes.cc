@@ -1,4 +1,4 @@
-#include "tools/export/checkpoint/file_bytes.h"
+#include "tools/common/file_bytes.h"
 
 #include <cerrno>
 #include <cstdio>
