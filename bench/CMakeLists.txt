@@ -22,7 +22,7 @@ add_executable(flipnet_benchmarks
 )
 target_compile_options(flipnet_benchmarks PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(flipnet_benchmarks PRIVATE FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(flipnet_benchmarks PRIVATE flipnet_export flipnet_port_linux
+target_link_libraries(flipnet_benchmarks PRIVATE flipnet_export flipnet_aligned_bytes flipnet_port_linux
                       benchmark::benchmark)
 
 if(FLIPNET_BUILD_TESTS)

@@ -6,7 +6,7 @@
 
 #include "runtime/arena.h"
 #include "runtime/model.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 
 namespace flipnet::bench {
 

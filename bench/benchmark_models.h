@@ -11,7 +11,7 @@
 
 #include "ports/linux/loaded_policy.h"
 #include "tests/support/opened_policy.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/model_spec.h"
 
 namespace flipnet::bench {

@@ -10,7 +10,7 @@
 #include "bench/bench_check.h"
 #include "bench/benchmark_models.h"
 #include "runtime/real_fft.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/dft.h"
 
 namespace flipnet::bench {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "runtime/real_fft.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 
 namespace flipnet::bench {
 

@@ -12,7 +12,7 @@
 #include "runtime/can/io_binding.h"
 #include "runtime/control/control_loop.h"
 #include "tests/support/opened_policy.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 
 namespace flipnet::control::testing {
 

@@ -6,7 +6,7 @@ endif()
 add_library(flipnet_export_test_models STATIC test_models.cc torch_fixtures.cc)
 target_compile_definitions(flipnet_export_test_models PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2)
-target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export)
+target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export flipnet_aligned_bytes)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
 add_executable(test_export

@@ -15,7 +15,7 @@
 #include "runtime/blob_view.h"
 #include "runtime/can/io_binding.h"
 #include "runtime/model.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/export_options.h"
 
 namespace flipnet::tools::testing {

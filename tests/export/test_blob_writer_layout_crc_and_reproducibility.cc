@@ -9,7 +9,7 @@
 #include "runtime/crc32.h"
 #include "runtime/model.h"
 #include "test_models.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/batch_norm_fold.h"
 #include "tools/export/exporter.h"
 

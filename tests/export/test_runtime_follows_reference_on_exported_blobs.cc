@@ -9,7 +9,7 @@
 #include "runtime/model.h"
 #include "runtime/policy.h"
 #include "test_models.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/exporter.h"
 #include "tools/export/reference_policy.h"
 

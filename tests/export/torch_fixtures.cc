@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/opened_policy.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/reference_policy.h"
 
 namespace flipnet::tools::testing {

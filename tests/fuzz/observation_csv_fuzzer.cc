@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tests/fuzz/tool_input.h"
-#include "tools/replay/observation_csv.h"
+#include "tools/common/observation_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "tests/support/opened_policy.h"
-#include "tools/export/aligned_bytes.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/export/exporter.h"
 
 namespace flipnet::testing {

@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "tools/can_binding/can_binding_flags.h"
 #include "tools/dbc/dbc_lookup.h"
 #include "tools/dbc/dbc_reader.h"
-#include "tools/export/can_binding_flags.h"
 #include "tools/sim/plant_catalog.h"
 
 namespace flipnet::tools::plant::testing {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/replay/observation_csv.h"
+#include "tools/common/observation_csv.h"
 
 namespace flipnet::tools {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <sstream>
 
+#include "tools/common/observation_csv.h"
 #include "tools/common/tool_error.h"
-#include "tools/replay/observation_csv.h"
 
 using flipnet::tools::ObservationCsv;
 using flipnet::tools::ToolError;

@@ -3,7 +3,11 @@
 add_library(flipnet_tool_files STATIC file_io.cc file_bytes.cc)
 target_include_directories(flipnet_tool_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_tool_files PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_tool_files PUBLIC flipnet_runtime)
+
+# A byte buffer aligned as BlobView::open requires (header-only): the one file here that uses the
+# runtime (docs/architecture.md).
+add_library(flipnet_aligned_bytes INTERFACE)
+target_link_libraries(flipnet_aligned_bytes INTERFACE flipnet_runtime)
 
 add_library(flipnet_printable_text STATIC printable_text.cc)
 target_include_directories(flipnet_printable_text PUBLIC ${PROJECT_SOURCE_DIR})
@@ -13,3 +17,11 @@ target_compile_options(flipnet_printable_text PRIVATE ${FLIPNET_WARNINGS})
 add_library(flipnet_svg_plot STATIC svg_plot.cc)
 target_include_directories(flipnet_svg_plot PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_svg_plot PRIVATE ${FLIPNET_WARNINGS})
+
+# The observation CSV reader of flipnet-replay and flipnet-latency (docs/replay.md).
+add_library(flipnet_observation_csv STATIC csv_fields.cc observation_csv.cc observation_number.cc)
+target_include_directories(flipnet_observation_csv PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_observation_csv PRIVATE ${FLIPNET_WARNINGS})
+# The flags of the tools that read observation CSVs (header-only, observation_csv_flags.h).
+add_library(flipnet_observation_csv_flags INTERFACE)
+target_link_libraries(flipnet_observation_csv_flags INTERFACE flipnet_observation_csv CLI11::CLI11)

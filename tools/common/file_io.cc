@@ -7,10 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 
-#include "runtime/blob_format.h"
 #include "tools/common/tool_error.h"
 
 namespace flipnet::tools {
@@ -70,15 +68,6 @@ void write_bytes(const std::string& path, const uint8_t* data, size_t size, bool
 }
 
 }  // namespace
-
-bool looks_like_blob(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
-  std::ifstream in(path, std::ios::binary);
-  char magic[sizeof blob::kMagic] = {};
-  in.read(magic, sizeof magic);
-  return in.gcount() == sizeof magic && std::memcmp(magic, blob::kMagic, sizeof magic) == 0;
-}
 
 void write_file_atomically(const std::string& path, const std::string& bytes, bool force) {
   write_bytes(path, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), force);

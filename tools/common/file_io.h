@@ -8,9 +8,6 @@
 
 namespace flipnet::tools {
 
-// Does the file start with the blob magic "FLIPNET\0"? False if unreadable or shorter.
-bool looks_like_blob(const std::string& path);
-
 // Writes `bytes` to a temporary file beside `path`, flushes it to disk, then moves it into place:
 // with `force` by rename() (replacing any file), without by link() (which fails if `path`
 // exists, so even a file created meanwhile is never overwritten). Throws ToolError.

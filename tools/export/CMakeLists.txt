@@ -10,9 +10,6 @@ add_library(flipnet_export STATIC
   blob_writer.cc
   c_array.cc
   can_binding.cc
-  can_binding_flags.cc
-  can_bound_signal.cc
-  can_e2e_binding.cc
   dense_chain.cc
   dft.cc
   export_options.cc
@@ -38,8 +35,10 @@ add_library(flipnet_export STATIC
 # Includes are written from the repository root ("tools/export/model_spec.h").
 target_include_directories(flipnet_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_export PUBLIC flipnet_checkpoint flipnet_dbc flipnet_runtime flipnet_tool_files
-                      nlohmann_json::nlohmann_json CLI11::CLI11)
+# PUBLIC: what its headers include (checkpoint tensors, DBC model, binding flags, blob format).
+target_link_libraries(flipnet_export
+  PUBLIC flipnet_checkpoint flipnet_dbc flipnet_can_binding flipnet_runtime
+  PRIVATE flipnet_tool_files flipnet_aligned_bytes nlohmann_json::nlohmann_json CLI11::CLI11)
 
 if(FLIPNET_BUILD_HOST_TOOLS)
   add_executable(flipnet-export main.cc)

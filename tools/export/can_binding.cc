@@ -5,11 +5,11 @@
 #include <tuple>
 
 #include "runtime/can/can_frame.h"
+#include "tools/can_binding/can_bound_signal.h"
+#include "tools/can_binding/can_e2e_binding.h"
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_error.h"
 #include "tools/dbc/dbc_lookup.h"
-#include "tools/export/can_bound_signal.h"
-#include "tools/export/can_e2e_binding.h"
 #include "tools/export/runtime_check.h"
 
 namespace flipnet::tools {

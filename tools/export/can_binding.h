@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
+#include "tools/can_binding/can_binding_flags.h"
 #include "tools/dbc/dbc_model.h"
-#include "tools/export/can_binding_flags.h"
 #include "tools/export/io_plan.h"
 
 namespace flipnet::tools {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "runtime/blob_format.h"
-#include "tools/export/can_binding_flags.h"
+#include "tools/can_binding/can_binding_flags.h"
 
 namespace flipnet::tools {
 

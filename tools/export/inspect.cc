@@ -1,14 +1,19 @@
 #include "tools/export/inspect.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "runtime/activation.h"
+#include "runtime/blob_format.h"
 #include "runtime/blob_view.h"
 #include "runtime/can/io_binding.h"
 #include "runtime/model.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/aligned_bytes.h"
 #include "tools/export/blob_plan.h"
 #include "tools/export/export_options.h"
 #include "tools/export/inspect_binding.h"
@@ -167,6 +172,15 @@ void describe_container(std::ostream& o, const BlobView& v) {
 }
 
 }  // namespace
+
+bool looks_like_blob(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  std::ifstream in(path, std::ios::binary);
+  char magic[sizeof blob::kMagic] = {};
+  in.read(magic, sizeof magic);
+  return in.gcount() == sizeof magic && std::memcmp(magic, blob::kMagic, sizeof magic) == 0;
+}
 
 InspectReport inspect_blob(const std::vector<uint8_t>& bytes, const std::string& path) {
   const AlignedBytes aligned(bytes);

@@ -4,8 +4,8 @@
 #include "runtime/can/io_binding.h"
 #include "runtime/model.h"
 #include "runtime/policy.h"
+#include "tools/common/aligned_bytes.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/aligned_bytes.h"
 
 namespace flipnet::tools {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include "tools/common/observation_csv.h"
 #include "tools/common/tool_error.h"
-#include "tools/replay/observation_csv.h"
 
 namespace flipnet::tools::latency {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "runtime/model.h"
-#include "tools/replay/observation_csv.h"
+#include "tools/common/observation_csv.h"
 
 namespace flipnet::tools::latency {
 
@@ -42,7 +42,7 @@ constexpr size_t kMaxRandomRows = 4096;
 // a seed gives the same rows on every platform.
 InputRows random_input_rows(const Model& model, size_t count, uint64_t seed);
 
-// Every row of an observation CSV (tools/replay/observation_csv.h, docs/replay.md) and where its
+// Every row of an observation CSV (tools/common/observation_csv.h, docs/replay.md) and where its
 // "# reset" markers start episodes; throws ToolError naming the line and field of a bad row, or
 // for a stream without rows.
 InputRows csv_input_rows(const Model& model, const std::string& path,

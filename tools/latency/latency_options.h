@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "tools/replay/observation_csv.h"
+#include "tools/common/observation_csv.h"
 
 namespace flipnet::tools::latency {
 

@@ -11,6 +11,7 @@
 #include "ports/linux/loaded_policy.h"
 #include "ports/linux/realtime_setup.h"
 #include "tools/common/file_io.h"
+#include "tools/common/observation_csv_flags.h"
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
 #include "tools/latency/can_probe.h"
@@ -23,7 +24,6 @@
 #include "tools/latency/report_json.h"
 #include "tools/latency/report_text.h"
 #include "tools/latency/step_measurement.h"
-#include "tools/replay/observation_csv_flags.h"
 
 namespace {
 

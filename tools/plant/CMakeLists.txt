@@ -1,10 +1,10 @@
 # flipnet-plant: a flipnet-sim plant on a CAN bus, in lock step with the ECU (host tool,
 # exceptions allowed; docs/plant.md). Everything but main.cc is the library flipnet_plant, which
 # tests/plant links. It reuses flipnet_sim for the loop and the reports, flipnet_dbc for the DBC,
-# and the exporter's binding rules (signal lookup, runtime layouts, E2E header), so the plant
-# reads the DBC exactly as the ECU's blob was made from it.
-if(NOT TARGET flipnet_export OR NOT TARGET flipnet_sim)
-  message(WARNING "flipnet_export or flipnet_sim is missing: flipnet-plant is not built")
+# and the binding rules the exporter uses (flipnet_can_binding: signal lookup, runtime layouts,
+# E2E header), so the plant reads the DBC exactly as the ECU's blob was made from it.
+if(NOT TARGET flipnet_can_binding OR NOT TARGET flipnet_sim)
+  message(WARNING "flipnet_can_binding or flipnet_sim is missing: flipnet-plant is not built")
   return()
 endif()
 
@@ -21,7 +21,7 @@ add_library(flipnet_plant STATIC
 )
 target_include_directories(flipnet_plant PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_plant PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_plant PUBLIC flipnet_sim flipnet_export flipnet_dbc flipnet_tool_files
+target_link_libraries(flipnet_plant PUBLIC flipnet_sim flipnet_can_binding flipnet_dbc flipnet_tool_files
   flipnet_port_linux nlohmann_json::nlohmann_json)
 
 add_executable(flipnet-plant main.cc)

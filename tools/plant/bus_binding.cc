@@ -4,12 +4,12 @@
 #include <map>
 
 #include "runtime/can/io_section_format.h"
+#include "tools/can_binding/can_binding_flags.h"
+#include "tools/can_binding/can_bound_signal.h"
+#include "tools/can_binding/can_e2e_binding.h"
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_error.h"
 #include "tools/dbc/dbc_lookup.h"
-#include "tools/export/can_binding_flags.h"
-#include "tools/export/can_bound_signal.h"
-#include "tools/export/can_e2e_binding.h"
 
 namespace flipnet::tools::plant {
 namespace {

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "tools/can_binding/can_binding_flags.h"
 #include "tools/common/tool_error.h"
-#include "tools/export/can_binding_flags.h"
 #include "tools/sim/number_text.h"
 #include "tools/sim/plant_catalog.h"
 

@@ -13,10 +13,10 @@
 
 #include "ports/linux/loaded_policy.h"
 #include "ports/linux/monotonic_clock.h"
+#include "tools/common/observation_csv.h"
+#include "tools/common/observation_csv_flags.h"
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
-#include "tools/replay/observation_csv.h"
-#include "tools/replay/observation_csv_flags.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "tools/replay/csv_fields.h"
+#include "tools/common/csv_fields.h"
 
 #include <cstdio>
 

@@ -1,11 +1,11 @@
-#include "tools/replay/observation_number.h"
+#include "tools/common/observation_number.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
+#include "tools/common/csv_fields.h"
 #include "tools/common/tool_error.h"
-#include "tools/replay/csv_fields.h"
 
 namespace flipnet::tools {
 namespace {

@@ -1,4 +1,4 @@
-#include "tools/export/can_e2e_binding.h"
+#include "tools/can_binding/can_e2e_binding.h"
 
 #include <cctype>
 

@@ -1,7 +1,7 @@
-#include "tools/replay/observation_csv.h"
+#include "tools/common/observation_csv.h"
 
+#include "tools/common/observation_number.h"
 #include "tools/common/tool_error.h"
-#include "tools/replay/observation_number.h"
 
 namespace flipnet::tools {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/replay/csv_fields.h"
+#include "tools/common/csv_fields.h"
 
 namespace flipnet::tools {
 

@@ -1,4 +1,4 @@
-#include "tools/export/can_binding_flags.h"
+#include "tools/can_binding/can_binding_flags.h"
 
 #include <cerrno>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "tools/export/can_bound_signal.h"
+#include "tools/can_binding/can_bound_signal.h"
 
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_error.h"

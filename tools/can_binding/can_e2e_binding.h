@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "runtime/can/io_section_format.h"
+#include "tools/can_binding/can_binding_flags.h"
+#include "tools/can_binding/can_bound_signal.h"
 #include "tools/dbc/dbc_model.h"
-#include "tools/export/can_binding_flags.h"
-#include "tools/export/can_bound_signal.h"
 
 namespace flipnet::tools {
 
