@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/opened_policy.h"
+#include "ports/linux/opened_policy.h"
 #include "tools/common/aligned_bytes.h"
 #include "tools/export/reference_policy.h"
 
@@ -35,7 +35,7 @@ void check_actions_match_pytorch(const ExportResult& r, const std::string& expec
   INFO(expected_name);
   const nlohmann::json& expected = expected_json().at(expected_name);
   AlignedBytes bytes(r.blob);
-  flipnet::testing::OpenedPolicy opened;
+  flipnet::linux_port::OpenedPolicy opened;
   REQUIRE(opened.open(bytes.span()));
   Policy& policy = opened.policy;
   REQUIRE(r.spec.obs_len == 1);  // each observation stands alone

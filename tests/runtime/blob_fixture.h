@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "ports/linux/opened_policy.h"
 #include "runtime/blob_format.h"
 #include "runtime/blob_view.h"
 #include "runtime/crc32.h"
 #include "runtime/model.h"
 #include "runtime/policy.h"
 #include "runtime/span.h"
-#include "tests/support/opened_policy.h"
 
 namespace flipnet::testing {
 

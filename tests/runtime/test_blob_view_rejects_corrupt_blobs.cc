@@ -24,7 +24,7 @@ ErrorCode open_code(BlobFixture& f) {
 
 TEST_CASE("the shipped blob opens, prepares, inits and passes its self-test", "[blob]") {
   BlobFixture f;
-  flipnet::testing::OpenedPolicy opened;
+  flipnet::linux_port::OpenedPolicy opened;
   REQUIRE(opened.open(f.span()));
   REQUIRE(opened.policy.run_self_test().ok());
 }
@@ -156,7 +156,7 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
       f.data()[at] = static_cast<uint8_t>(rng());
     }
     f.reseal();
-    flipnet::testing::OpenedPolicy opened;
+    flipnet::linux_port::OpenedPolicy opened;
     if (!opened.open(f.span())) continue;
     float obs[2] = {0.5f, -0.25f}, action[1] = {0};
     for (int s = 0; s < 10; ++s) (void)opened.policy.step({obs, 2}, {action, 1});
@@ -168,7 +168,7 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
 
 TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
   BlobFixture f;
-  flipnet::testing::OpenedPolicy opened;
+  flipnet::linux_port::OpenedPolicy opened;
   REQUIRE(opened.open(f.span()));
   flipnet::Policy fresh;
   float obs[3] = {0.1f, 0.2f, 0.3f}, action[2] = {7.0f, 7.0f};

@@ -1,5 +1,6 @@
 // Bytes -> BlobView -> Model -> Policy over an aligned arena of exactly the reported size: the
-// start-up every runtime test needs, in one place.
+// start-up of a blob already in memory, as the tests and bench/ need it (loaded_policy.h starts
+// one from a file).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,7 @@
 #include "runtime/policy.h"
 #include "runtime/span.h"
 
-namespace flipnet::testing {
+namespace flipnet::linux_port {
 
 // A blob opened, prepared and bound to a policy over an aligned arena of exactly the reported size.
 struct OpenedPolicy {
@@ -32,4 +33,4 @@ struct OpenedPolicy {
   }
 };
 
-}  // namespace flipnet::testing
+}  // namespace flipnet::linux_port
