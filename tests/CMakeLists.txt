@@ -13,6 +13,18 @@ set(FLIPNET_TEST_DEFINITIONS
 add_library(flipnet_catch_main OBJECT support/catch_main.cc)
 target_link_libraries(flipnet_catch_main PUBLIC Catch2::Catch2)
 
+# Helpers of more than one test folder (docs/architecture.md): a small XML reader for the SVG
+# tests of tests/sim and tests/latency, and the in-memory checkpoints of tests/export and
+# tests/sim.
+add_library(flipnet_minimal_xml STATIC support/minimal_xml.cc)
+target_compile_options(flipnet_minimal_xml PRIVATE ${FLIPNET_WARNINGS})
+target_include_directories(flipnet_minimal_xml PUBLIC ${PROJECT_SOURCE_DIR})
+if(TARGET flipnet_checkpoint)
+  add_library(flipnet_test_models STATIC support/test_models.cc)
+  target_compile_options(flipnet_test_models PRIVATE ${FLIPNET_WARNINGS})
+  target_link_libraries(flipnet_test_models PUBLIC flipnet_checkpoint)
+endif()
+
 # A cross build (docs/targets.md) runs what runs on the target, under the emulator: the runtime,
 # the CAN codec, the control loop, the port's host tests, the target's programs and the golden
 # and model cases (blobs from the host's flipnet-export, actions from the target's

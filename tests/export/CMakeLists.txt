@@ -3,10 +3,11 @@ if(NOT TARGET flipnet_export)
   return()
 endif()
 
-add_library(flipnet_export_test_models STATIC test_models.cc torch_fixtures.cc)
+add_library(flipnet_export_test_models STATIC torch_fixtures.cc)
 target_compile_definitions(flipnet_export_test_models PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2)
-target_link_libraries(flipnet_export_test_models PUBLIC flipnet_export flipnet_aligned_bytes)
+target_link_libraries(flipnet_export_test_models PUBLIC flipnet_test_models flipnet_export
+  flipnet_aligned_bytes)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
 
 add_executable(test_export

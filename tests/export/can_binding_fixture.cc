@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "runtime/crc32.h"
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/export/exporter.h"
 
 namespace flipnet::tools::testing {

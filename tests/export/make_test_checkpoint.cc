@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 
 int main(int argc, char** argv) {
   using namespace flipnet::tools::testing;

@@ -8,7 +8,7 @@
 #include "runtime/blob_view.h"
 #include "runtime/crc32.h"
 #include "runtime/model.h"
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/common/aligned_bytes.h"
 #include "tools/export/batch_norm_fold.h"
 #include "tools/export/exporter.h"

@@ -9,7 +9,7 @@
 
 #include "can_binding_fixture.h"
 #include "runtime/crc32.h"
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/export/exporter.h"
 
 namespace flipnet::tools {

@@ -2,7 +2,7 @@
 // checkpoints are refused with the candidates named.
 #include <catch2/catch.hpp>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/key_layout.h"
 #include "tools/export/model_detection.h"

@@ -2,7 +2,7 @@
 // the weights, and is overridden by flags only with a warning.
 #include <catch2/catch.hpp>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/reference_policy.h"

@@ -1,7 +1,7 @@
 // Every inconsistent flag combination is a ToolError whose message names both sides.
 #include <catch2/catch.hpp>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/export/activation_math.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/reference_policy.h"

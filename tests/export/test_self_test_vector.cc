@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/reference_policy.h"
 #include "tools/export/self_test.h"

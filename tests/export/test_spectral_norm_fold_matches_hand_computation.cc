@@ -1,7 +1,7 @@
 // weight = weight_orig / (u^T W v), as torch.nn.utils.spectral_norm computes it in eval.
 #include <catch2/catch.hpp>
 
-#include "test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/model_detection.h"
 #include "tools/export/spectral_norm.h"

@@ -6,7 +6,6 @@ if(NOT TARGET flipnet-latency)
 endif()
 
 add_executable(test_latency
-  ${PROJECT_SOURCE_DIR}/tests/sim/minimal_xml.cc
   test_statistics_match_hand_computed_values.cc
   test_histogram_bins_and_overflow.cc
   test_counters_see_faults_and_heap_calls.cc
@@ -21,8 +20,8 @@ target_compile_definitions(test_latency PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_LATENCY_COMMAND="${FLIPNET_ON_TARGET_SHELL} $<TARGET_FILE:flipnet-latency>"
   FLIPNET_LATENCY_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs"
   FLIPNET_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(test_latency PRIVATE flipnet_latency nlohmann_json::nlohmann_json
-  flipnet_catch_main)
+target_link_libraries(test_latency PRIVATE flipnet_latency flipnet_minimal_xml
+  nlohmann_json::nlohmann_json flipnet_catch_main)
 catch_discover_tests(test_latency TEST_PREFIX "latency.")
 
 flipnet_target_command(latency_command flipnet-latency)

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/sim/minimal_xml.h"
+#include "tests/support/minimal_xml.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "tests/sim/minimal_xml.h"
+#include "tests/support/minimal_xml.h"
 #include "tools/latency/latency_report.h"
 #include "tools/latency/latency_svg.h"
 

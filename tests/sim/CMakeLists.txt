@@ -4,7 +4,6 @@ if(NOT TARGET flipnet_sim)
 endif()
 
 add_executable(test_sim
-  minimal_xml.cc
   test_closed_loop_is_deterministic_per_seed.cc
   test_lqr_matches_numpy_reference.cc
   test_metrics_on_hand_computed_trace.cc
@@ -16,7 +15,8 @@ add_executable(test_sim
 )
 target_compile_options(test_sim PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_sim PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_sim PRIVATE flipnet_sim nlohmann_json::nlohmann_json flipnet_catch_main)
+target_link_libraries(test_sim PRIVATE flipnet_sim flipnet_minimal_xml nlohmann_json::nlohmann_json
+  flipnet_catch_main)
 catch_discover_tests(test_sim TEST_PREFIX "sim.")
 
 set(sim_tool $<TARGET_FILE:flipnet-sim>)
@@ -27,13 +27,13 @@ add_test(NAME sim_cli.sweep_table_json_levels_and_svg
   COMMAND ${CMAKE_COMMAND} -DSIM=${sim_tool} -DWORK_DIR=${cli}/sweep
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_sweep_and_svg.cmake)
 
-# The blobs with other dimensions (and a baseline MLP) come from the exporter's test models.
-if(NOT TARGET flipnet_export_test_models)
-  message(WARNING "flipnet_export_test_models is missing: the sim_cli blob tests are not built")
+# The blobs with other dimensions (and a baseline MLP) come from the test models, exported.
+if(NOT TARGET flipnet_test_models OR NOT TARGET flipnet_export)
+  message(WARNING "flipnet_test_models or flipnet_export is missing: the sim_cli blob tests are not built")
   return()
 endif()
 add_executable(make_sim_test_blobs make_sim_test_blobs.cc)
-target_link_libraries(make_sim_test_blobs PRIVATE flipnet_export_test_models)
+target_link_libraries(make_sim_test_blobs PRIVATE flipnet_test_models flipnet_export)
 add_test(NAME sim_cli.make_test_blobs COMMAND make_sim_test_blobs ${cli}/blobs)
 set_tests_properties(sim_cli.make_test_blobs PROPERTIES FIXTURES_SETUP sim_blobs)
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "tests/export/test_models.h"
+#include "tests/support/test_models.h"
 #include "tools/export/exporter.h"
 
 namespace {

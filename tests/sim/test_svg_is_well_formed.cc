@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "tests/sim/minimal_xml.h"
+#include "tests/support/minimal_xml.h"
 #include "tools/sim/plant_catalog.h"
 #include "tools/sim/trace_svg.h"
 

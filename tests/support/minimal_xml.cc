@@ -1,4 +1,4 @@
-#include "tests/sim/minimal_xml.h"
+#include "tests/support/minimal_xml.h"
 
 #include <cctype>
 
