@@ -31,6 +31,12 @@ add_test(NAME realtime.runtime_libraries_reference_no_exception_or_rtti_symbol
 add_test(NAME realtime.checkers_refuse_rule_breaking_code
   COMMAND ${rt_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_the_checkers.py
     --cxx ${CMAKE_CXX_COMPILER} --nm ${CMAKE_NM} --objdump ${CMAKE_OBJDUMP} --work ${CMAKE_CURRENT_BINARY_DIR}/checkers)
+# The layering (docs/architecture.md): every include edge between source folders is in the doc's
+# table, and the table is the measured graph, without a cycle.
+add_test(NAME layering.include_edges_follow_docs_architecture
+  COMMAND ${rt_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering.include_edges_follow_docs_architecture PROPERTIES
+  LABELS layering TIMEOUT 60)
 set_tests_properties(realtime.runtime_includes_no_os_header
   realtime.runtime_sources_have_no_throw_try_or_catch
   realtime.runtime_libraries_call_no_os_heap_lock_time_or_io_function

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """The layering of docs/architecture.md, on the sources: every #include from one source folder
 into another (runtime/, ports/, tools/, bench/, tests/) is an edge of the doc's table, every
-source folder has a row, and every edge of the table is used. A row may name one file instead of
-a folder: that file then follows its own row, not its folder's. Prints each offence; exit status 1
-if there is one. The table between the doc's `layering:begin` and `layering:end` marks is the one
-place the edges are written.
+source folder has a row, every edge of the table is used, and the table has no cycle. A row may
+name one file instead of a folder: that file then follows its own row, not its folder's. The
+table between the doc's `layering:begin` and `layering:end` marks is the one place the edges are
+written. Prints each offence; exit status 1 if there is one.
 Usage: check_layering.py REPOSITORY_ROOT [TABLE_DOC]   (TABLE_DOC: docs/architecture.md)"""
 import pathlib
 import re
@@ -39,6 +39,32 @@ def read_table(doc):
     if not table:
         problems.append(f"{doc}: the layering table has no row")
     return table, problems
+
+
+def cycles(table):
+    """Each cycle of the table's folder graph once, as "a -> b -> a" (a file row counts as its
+    folder)."""
+    graph = {}
+    for row, allowed in table.items():
+        is_file = row.endswith(tuple(cxx_text.SOURCE_SUFFIXES))
+        folder = pathlib.PurePosixPath(row).parent.as_posix() if is_file else row
+        graph.setdefault(folder, set()).update(a for a in allowed if a != folder)
+    found, done = [], set()
+
+    def visit(folder, path):
+        if folder in path:
+            loop = path[path.index(folder):] + [folder]
+            found.append(" -> ".join(loop))
+            return
+        if folder in done:
+            return
+        for target in sorted(graph.get(folder, ())):
+            visit(target, path + [folder])
+        done.add(folder)
+
+    for folder in sorted(graph):
+        visit(folder, [])
+    return found
 
 
 def include_target(root, path, text):
@@ -86,6 +112,8 @@ def check(root_text, doc=None):
             else:
                 failures.append(f"{relative}:{number}: #include \"{target}\": {source} may not "
                                 f"include {edge[1]}/ (not in {doc.name}'s table)")
+    for loop in cycles(table):
+        failures.append(f"{doc.name}: the table has a cycle: {loop}")
     for folder in sorted(folders - set(table)):
         failures.append(f"{folder}/: a source folder with no row in {doc.name}'s table")
     for folder in sorted(set(table) - folders):

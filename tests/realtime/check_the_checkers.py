@@ -150,13 +150,18 @@ def check_layering_checker(failures, work):
                                      '/*\n#include "tests/hidden_in_block/x.h"\n*/\n'
                                      'const char* r = R"(\n#include "tests/hidden_in_raw/x.h"\n)";\n')
     files["tools/stray/stray.cc"] = '#include "runtime/base.h"\n'
+    files["tools/ping/ping.h"] = '#include "tools/pong/pong.h"\n'
+    files["tools/pong/pong.h"] = '#include "tools/ping/ping.h"\n'
     write_tree(bad, files)
-    (bad / "table.md").write_text(LAYERING_TABLE)
+    (bad / "table.md").write_text(LAYERING_TABLE.replace(
+        "<!-- layering:end -->",
+        "| `tools/ping` | `tools/pong` | |\n| `tools/pong` | `tools/ping` | |\n<!-- layering:end -->"))
     expect(failures, "check_layering.py", checker + [str(bad), str(bad / "table.md")],
            offences +
            ["tools/stray/: a source folder with no row",
             "`tools/gone` has a row but is no folder",
-            "`tools/unused` -> `runtime` is allowed but no #include uses it"],
+            "`tools/unused` -> `runtime` is allowed but no #include uses it",
+            "the table has a cycle: tools/ping -> tools/pong -> tools/ping"],
            ["hidden_in"])
 
 
