@@ -22,6 +22,7 @@ target_include_directories(flipnet_minimal_xml PUBLIC ${PROJECT_SOURCE_DIR})
 if(TARGET flipnet_checkpoint)
   add_library(flipnet_test_models STATIC support/test_models.cc)
   target_compile_options(flipnet_test_models PRIVATE ${FLIPNET_WARNINGS})
+  target_include_directories(flipnet_test_models PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(flipnet_test_models PUBLIC flipnet_checkpoint)
 endif()
 
