@@ -58,7 +58,8 @@ add_dependencies(test_plant plant_test_blobs)
 target_compile_options(test_plant PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_plant PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_PLANT_BLOB_DIR="${plant_blob_dir}")
-target_link_libraries(test_plant PRIVATE flipnet_plant nlohmann_json::nlohmann_json flipnet_catch_main)
+target_link_libraries(test_plant PRIVATE flipnet_plant flipnet_can_binding nlohmann_json::nlohmann_json
+  flipnet_catch_main)
 catch_discover_tests(test_plant TEST_PREFIX "plant.")
 
 add_test(NAME plant_cli.bad_arguments_are_refused_by_name

@@ -21,9 +21,11 @@ add_library(flipnet_plant STATIC
 )
 target_include_directories(flipnet_plant PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_plant PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_plant PUBLIC flipnet_sim flipnet_can_binding flipnet_dbc flipnet_tool_files
-  flipnet_port_linux nlohmann_json::nlohmann_json)
+# PUBLIC: what its headers include; the binding rules and file writes only its sources use.
+target_link_libraries(flipnet_plant
+  PUBLIC flipnet_sim flipnet_dbc flipnet_port_linux nlohmann_json::nlohmann_json
+  PRIVATE flipnet_can_binding flipnet_tool_files)
 
 add_executable(flipnet-plant main.cc)
 target_compile_options(flipnet-plant PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet-plant PRIVATE flipnet_plant CLI11::CLI11)
+target_link_libraries(flipnet-plant PRIVATE flipnet_plant flipnet_tool_files CLI11::CLI11)
