@@ -1,5 +1,5 @@
 // Files for the host tool: writes that never leave a half-written output and never replace an
-// existing one unless asked (--force). Whole-file reads are read_file_bytes (checkpoint/).
+// existing one unless asked (--force). Whole-file reads are read_file_bytes (file_bytes.h).
 #pragma once
 
 #include <cstdint>
@@ -7,9 +7,6 @@
 #include <vector>
 
 namespace flipnet::tools {
-
-// Does the file start with the blob magic "FLIPNET\0"? False if unreadable or shorter.
-bool looks_like_blob(const std::string& path);
 
 // Writes `bytes` to a temporary file beside `path`, flushes it to disk, then moves it into place:
 // with `force` by rename() (replacing any file), without by link() (which fails if `path`
