@@ -5,7 +5,7 @@ endif()
 
 add_library(flipnet_export_test_models STATIC torch_fixtures.cc)
 target_compile_definitions(flipnet_export_test_models PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2)
+target_link_libraries(flipnet_export_test_models PRIVATE Catch2::Catch2 flipnet_port_linux)
 target_link_libraries(flipnet_export_test_models PUBLIC flipnet_test_models flipnet_export
   flipnet_aligned_bytes)
 target_compile_options(flipnet_export_test_models PRIVATE ${FLIPNET_WARNINGS})
@@ -27,7 +27,8 @@ add_executable(test_export
   test_stochastic_heads_export_their_mean.cc
   test_whole_modules_and_wrapped_checkpoints_export.cc
 )
-target_link_libraries(test_export PRIVATE flipnet_export_test_models flipnet_catch_main)
+target_link_libraries(test_export PRIVATE flipnet_export_test_models flipnet_number_text
+  flipnet_catch_main)
 target_compile_options(test_export PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_export PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 catch_discover_tests(test_export TEST_PREFIX "export.")

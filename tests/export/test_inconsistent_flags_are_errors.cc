@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/test_models.h"
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/export_options.h"
 #include "tools/export/exporter.h"
@@ -152,11 +153,13 @@ TEST_CASE("iteration-file flag without a GOPS run") {
 
 TEST_CASE("flag values are parsed strictly") {
   CHECK_THROWS_WITH(parse_arch_flag("cnn"), Contains("--arch") && Contains("flipnet|mlp"));
-  CHECK_THROWS_WITH(parse_number_list("1,x,3", "--obs-scale"), Contains("--obs-scale (item 2)"));
+  CHECK_THROWS_WITH(parse_number_list("1,x,3", "--obs-scale"),
+                    Contains("--obs-scale: 'x' is not a finite number (item 2 of '1,x,3')"));
   CHECK_THROWS_WITH(parse_number_list("1,,3", "--action-low"), Contains("--action-low"));
   CHECK_THROWS_WITH(parse_number("nan", "--lips-eps"), Contains("--lips-eps"));
-  CHECK_THROWS_WITH(parse_count("-3", "--obs-len"), Contains("--obs-len"));
-  CHECK_THROWS_WITH(parse_count("0", "--obs-len"), Contains("positive"));
+  CHECK_THROWS_WITH(parse_count("-3", "--obs-len", 1, UINT32_MAX), Contains("--obs-len"));
+  CHECK_THROWS_WITH(parse_count("0", "--obs-len", 1, UINT32_MAX),
+                    Contains("--obs-len: 0 is out of range (1 to"));
   CHECK(parse_number_list("1, -2.5e-1,3", "--x") == std::vector<double>{1, -0.25, 3});
 }
 

@@ -15,8 +15,8 @@ add_executable(test_sim
 )
 target_compile_options(test_sim PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_sim PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_sim PRIVATE flipnet_sim flipnet_minimal_xml nlohmann_json::nlohmann_json
-  flipnet_catch_main)
+target_link_libraries(test_sim PRIVATE flipnet_sim flipnet_number_text flipnet_minimal_xml
+  nlohmann_json::nlohmann_json flipnet_catch_main)
 catch_discover_tests(test_sim TEST_PREFIX "sim.")
 
 set(sim_tool $<TARGET_FILE:flipnet-sim>)

@@ -2,11 +2,12 @@
 // value for everything else.
 #include <catch2/catch.hpp>
 
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/number_text.h"
 #include "tools/sim/observation_noise.h"
 
 namespace sim = flipnet::tools::sim;
+namespace tools = flipnet::tools;
 using Catch::Matchers::Contains;
 
 TEST_CASE("noise specs parse and print back", "[noise]") {
@@ -38,14 +39,16 @@ TEST_CASE("bad noise specs name the flag and the value", "[noise]") {
 }
 
 TEST_CASE("number flags name the flag and the text", "[noise]") {
-  CHECK(sim::parse_number_list("0,0.02,1e-1", "--sweep") == std::vector<double>{0, 0.02, 0.1});
-  CHECK_THROWS_WITH(sim::parse_number_list("0.1,,0.2", "--sweep"), Contains("--sweep: empty"));
-  CHECK_THROWS_WITH(sim::parse_number_list("0.1, 0.2", "--sweep"), Contains("' 0.2'"));
-  CHECK(sim::parse_count("200", "--steps", 2, 1000) == 200);
-  CHECK_THROWS_WITH(sim::parse_count("1", "--steps", 2, 1000), Contains("--steps: 1 is out of"));
-  CHECK_THROWS_WITH(sim::parse_count("-3", "--runs", 1, 10), Contains("--runs: not a whole"));
-  CHECK_THROWS_WITH(sim::parse_count("99999999999999999999999", "--seed", 0, UINT64_MAX),
+  CHECK(tools::parse_number_list("0,0.02,1e-1", "--sweep") == std::vector<double>{0, 0.02, 0.1});
+  CHECK_THROWS_WITH(tools::parse_number_list("0.1,,0.2", "--sweep"), Contains("--sweep: empty"));
+  // A lone number is the whole text; in a list, white space after a comma is allowed.
+  CHECK_THROWS_WITH(tools::parse_number(" 0.2", "--sweep"), Contains("' 0.2'"));
+  CHECK(tools::parse_number_list("0.1, 0.2", "--sweep") == std::vector<double>{0.1, 0.2});
+  CHECK(tools::parse_count("200", "--steps", 2, 1000) == 200);
+  CHECK_THROWS_WITH(tools::parse_count("1", "--steps", 2, 1000), Contains("--steps: 1 is out of"));
+  CHECK_THROWS_WITH(tools::parse_count("-3", "--runs", 1, 10), Contains("--runs: not a whole"));
+  CHECK_THROWS_WITH(tools::parse_count("99999999999999999999999", "--seed", 0, UINT64_MAX),
                     Contains("out of range"));
-  CHECK(sim::shortest_text(0.1) == "0.1");
-  CHECK(sim::shortest_text(1.0 / 3.0) == "0.3333333333333333");
+  CHECK(tools::shortest_text(0.1) == "0.1");
+  CHECK(tools::shortest_text(1.0 / 3.0) == "0.3333333333333333");
 }

@@ -9,6 +9,11 @@ target_compile_options(flipnet_tool_files PRIVATE ${FLIPNET_WARNINGS})
 add_library(flipnet_aligned_bytes INTERFACE)
 target_link_libraries(flipnet_aligned_bytes INTERFACE flipnet_runtime)
 
+# The number flags' parser and check, and the shortest text of a number (number_text.h).
+add_library(flipnet_number_text STATIC number_text.cc)
+target_include_directories(flipnet_number_text PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(flipnet_number_text PRIVATE ${FLIPNET_WARNINGS})
+
 add_library(flipnet_printable_text STATIC printable_text.cc)
 target_include_directories(flipnet_printable_text PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_printable_text PRIVATE ${FLIPNET_WARNINGS})

@@ -10,7 +10,7 @@ add_library(flipnet_ecu STATIC
 target_include_directories(flipnet_ecu PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_ecu PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(flipnet_ecu PUBLIC flipnet_port_linux flipnet_tool_files
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE flipnet_number_text nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(flipnet_ecu PUBLIC Threads::Threads)
 

@@ -6,39 +6,10 @@
 #include <sstream>
 
 #include "runtime/can/can_frame.h"
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 
 namespace flipnet::tools::ecu {
-namespace {
-
-void check_range(int64_t value, int64_t low, int64_t high, const char* flag, const char* unit) {
-  if (value < low || value > high) {
-    std::ostringstream message;
-    message << flag << " " << value << ": must be " << low << " to " << high << unit;
-    throw ToolError(message.str());
-  }
-}
-
-double parse_number(const std::string& text, const char* flag) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
-    throw ToolError(std::string(flag) + ": '" + text + "' is not a finite number");
-  return value;
-}
-
-std::vector<double> parse_safe_values(const std::string& text) {
-  std::vector<double> values;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) values.push_back(parse_number(item, "--safe-action"));
-  if (values.empty() || text.back() == ',')
-    throw ToolError("--safe-action '" + text + "': expected hold, zero or v1,v2,...");
-  return values;
-}
-
-}  // namespace
 
 uint32_t parse_can_id(const std::string& text, const char* flag, bool* extended) {
   errno = 0;
@@ -79,7 +50,7 @@ EcuPlan plan_ecu(const EcuArguments& a) {
     plan.safe_kind = control::SafeActionKind::kHold;
   } else {
     plan.safe_kind = control::SafeActionKind::kFixed;
-    plan.safe_values = parse_safe_values(a.safe_action);
+    plan.safe_values = parse_number_list(a.safe_action, "--safe-action");
   }
   if (!a.status_id.empty()) {
     plan.has_status = true;

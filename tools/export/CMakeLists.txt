@@ -38,7 +38,8 @@ target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
 # PUBLIC: what its headers include (checkpoint tensors, DBC model, binding flags, blob format).
 target_link_libraries(flipnet_export
   PUBLIC flipnet_checkpoint flipnet_dbc flipnet_can_binding flipnet_runtime
-  PRIVATE flipnet_tool_files flipnet_aligned_bytes nlohmann_json::nlohmann_json CLI11::CLI11)
+  PRIVATE flipnet_tool_files flipnet_number_text flipnet_aligned_bytes nlohmann_json::nlohmann_json
+    CLI11::CLI11)
 
 if(FLIPNET_BUILD_HOST_TOOLS)
   add_executable(flipnet-export main.cc)

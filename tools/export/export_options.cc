@@ -1,8 +1,5 @@
 #include "tools/export/export_options.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include "tools/common/tool_error.h"
@@ -103,40 +100,6 @@ const char* window_pad_flag_name(blob::WindowPad p) {
 }
 const char* output_map_flag_name(blob::OutputMap m) {
   return choice_name(m, kMaps);
-}
-
-double parse_number(const std::string& value, const std::string& flag) {
-  const char* begin = value.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double x = std::strtod(begin, &end);
-  if (value.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-    throw ToolError(flag + ": '" + value + "' is not a finite number");
-  return x;
-}
-
-std::vector<double> parse_number_list(const std::string& value, const std::string& flag) {
-  std::vector<double> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = value.find(',', start);
-    const std::string item =
-        value.substr(start, comma == std::string::npos ? comma : comma - start);
-    out.push_back(parse_number(item, flag + " (item " + std::to_string(out.size() + 1) + ")"));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-uint32_t parse_count(const std::string& value, const std::string& flag) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long n = std::strtoull(value.c_str(), &end, 10);
-  if (value.empty() || value[0] == '-' || *end != '\0' || errno == ERANGE || n == 0 ||
-      n > 0xFFFFFFFFull)
-    throw ToolError(flag + ": '" + value + "' is not a positive whole number");
-  return static_cast<uint32_t>(n);
 }
 
 void check_flag_combinations(const ExportOptions& o) {

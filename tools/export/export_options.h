@@ -49,11 +49,7 @@ NormFlag parse_norm_flag(const std::string& value);
 blob::WindowOrder parse_window_order_flag(const std::string& value);
 blob::WindowPad parse_window_pad_flag(const std::string& value);
 blob::OutputMap parse_output_map_flag(const std::string& value);
-// "a,b,c": finite numbers, at least one.
-std::vector<double> parse_number_list(const std::string& value, const std::string& flag);
-double parse_number(const std::string& value, const std::string& flag);
 bool parse_stochastic_head_flag(const std::string& value);  // "mean" -> true
-uint32_t parse_count(const std::string& value, const std::string& flag);
 
 const char* arch_flag_name(ArchFlag arch);
 const char* fft_flag_name(FftFlag fft);

@@ -12,6 +12,7 @@
 
 #include "tools/common/file_bytes.h"
 #include "tools/common/file_io.h"
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
 #include "tools/export/activation_names.h"
@@ -94,7 +95,8 @@ ft::ExportOptions to_options(const Cli& cli) {
   if (auto v = get("--output-map")) o.output_map = ft::parse_output_map_flag(*v);
   if (auto v = get("--action-low")) o.action_low = ft::parse_number_list(*v, "--action-low");
   if (auto v = get("--action-high")) o.action_high = ft::parse_number_list(*v, "--action-high");
-  if (auto v = get("--obs-len")) o.obs_len = ft::parse_count(*v, "--obs-len");
+  if (auto v = get("--obs-len"))
+    o.obs_len = static_cast<uint32_t>(ft::parse_count(*v, "--obs-len", 1, UINT32_MAX));
   if (auto v = get("--stochastic-head"))
     o.stochastic_head_mean = ft::parse_stochastic_head_flag(*v);
   o.can.dbc = cli.dbc;

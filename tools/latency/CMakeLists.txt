@@ -24,7 +24,7 @@ target_include_directories(flipnet_latency PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_latency PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(flipnet_latency PUBLIC flipnet_port_linux flipnet_heap_call_counter
   flipnet_observation_csv flipnet_svg_plot flipnet_tool_files
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE flipnet_number_text nlohmann_json::nlohmann_json)
 
 # What the report says about the build: the flags the runtime was compiled with, and whether
 # they target this machine (FLIPNET_NATIVE) or the portable baseline.

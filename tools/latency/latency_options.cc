@@ -3,20 +3,12 @@
 #include <sys/stat.h>
 
 #include <cmath>
-#include <sstream>
 
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 
 namespace flipnet::tools::latency {
 namespace {
-
-void check_range(int64_t value, int64_t low, int64_t high, const char* flag, const char* unit) {
-  if (value < low || value > high) {
-    std::ostringstream message;
-    message << flag << " " << value << ": must be " << low << " to " << high << unit;
-    throw ToolError(message.str());
-  }
-}
 
 void needs_can(bool given, const LatencyArguments& a, const char* flag) {
   if (given && a.can.empty()) throw ToolError(std::string(flag) + " needs --can IFACE");

@@ -24,7 +24,7 @@ target_compile_options(flipnet_plant PRIVATE ${FLIPNET_WARNINGS})
 # PUBLIC: what its headers include; the binding rules and file writes only its sources use.
 target_link_libraries(flipnet_plant
   PUBLIC flipnet_sim flipnet_dbc flipnet_port_linux nlohmann_json::nlohmann_json
-  PRIVATE flipnet_can_binding flipnet_tool_files)
+  PRIVATE flipnet_can_binding flipnet_number_text flipnet_tool_files)
 
 add_executable(flipnet-plant main.cc)
 target_compile_options(flipnet-plant PRIVATE ${FLIPNET_WARNINGS})

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "tools/can_binding/can_binding_flags.h"
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/number_text.h"
 #include "tools/sim/plant_catalog.h"
 
 namespace flipnet::tools::plant {
@@ -51,12 +51,12 @@ PlantPlan plan_plant_run(const PlantArguments& a) {
   setup.levels = {a.noise.empty() ? sim::NoiseSpec{} : sim::parse_noise_spec(a.noise)};
   setup.steps = a.steps.empty()
                     ? plant->info().default_steps
-                    : static_cast<size_t>(sim::parse_count(a.steps, "--steps", 2, kMaxSteps));
-  setup.runs = sim::parse_count(a.runs, "--runs", 1, kMaxRuns);
+                    : static_cast<size_t>(parse_count(a.steps, "--steps", 2, kMaxSteps));
+  setup.runs = parse_count(a.runs, "--runs", 1, kMaxRuns);
   setup.first_seed =
-      sim::parse_count(a.seed, "--seed", 0, std::numeric_limits<uint64_t>::max() - setup.runs + 1);
+      parse_count(a.seed, "--seed", 0, std::numeric_limits<uint64_t>::max() - setup.runs + 1);
   if (!a.initial_state.empty()) {
-    const std::vector<double> state = sim::parse_number_list(a.initial_state, "--initial-state");
+    const std::vector<double> state = parse_number_list(a.initial_state, "--initial-state");
     if (state.size() != plant->state_dim())
       throw ToolError("--initial-state: " + std::to_string(state.size()) + " values given, plant " +
                       a.plant + " has " + std::to_string(plant->state_dim()) + " states");
@@ -64,11 +64,11 @@ PlantPlan plan_plant_run(const PlantArguments& a) {
   }
   plan.timing.reply_timeout_ns =
       static_cast<int64_t>(
-          sim::parse_count(a.reply_timeout_ms, "--reply-timeout-ms", 1, kMaxReplyTimeoutMs)) *
+          parse_count(a.reply_timeout_ms, "--reply-timeout-ms", 1, kMaxReplyTimeoutMs)) *
       1000000;
   plan.timing.ready_timeout_ns =
       static_cast<int64_t>(
-          sim::parse_count(a.ready_timeout_s, "--ready-timeout-s", 1, kMaxReadyTimeoutS)) *
+          parse_count(a.ready_timeout_s, "--ready-timeout-s", 1, kMaxReadyTimeoutS)) *
       1000000000;
 
   plan.json = a.json;

@@ -1,7 +1,7 @@
 #include "tools/sim/observation_noise.h"
 
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/number_text.h"
 
 namespace flipnet::tools::sim {
 

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/number_text.h"
 #include "tools/sim/plant_catalog.h"
 
 namespace flipnet::tools::sim {

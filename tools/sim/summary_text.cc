@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "tools/sim/number_text.h"
+#include "tools/common/number_text.h"
 
 namespace flipnet::tools::sim {
 namespace {
