@@ -167,7 +167,7 @@ BuiltModel& built_model(const std::string& key, const std::function<tools::Model
   float worst = 0.0f;
   if (!b.opened.open(b.blob->span()))
     b.error = key + ": the runtime refused the blob";
-  else if (!b.opened.policy.run_self_test(&worst).ok())
+  else if (!b.opened.policy().run_self_test(&worst).ok())
     b.error =
         key + ": self-test against the double reference failed, worst " + std::to_string(worst);
   return b;

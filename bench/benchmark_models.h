@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "ports/linux/loaded_policy.h"
-#include "ports/linux/opened_policy.h"
 #include "tools/common/aligned_bytes.h"
 #include "tools/export/model_spec.h"
 
@@ -42,7 +41,7 @@ tools::ModelSpec single_layer_spec(uint32_t inputs, uint32_t outputs, uint32_t s
 struct BuiltModel {
   tools::ModelSpec spec;
   std::unique_ptr<tools::AlignedBytes> blob;
-  linux_port::OpenedPolicy opened;
+  linux_port::LoadedPolicy opened;
   std::string error;  // empty when it opened and its self-test (the double reference) passed
 };
 

@@ -20,7 +20,7 @@ void BM_DenseForward(benchmark::State& state) {
   BuiltModel& m = built_model("dense_" + std::to_string(inputs) + "x" + std::to_string(outputs),
                               [=] { return single_layer_spec(inputs, outputs, inputs + outputs); });
   if (!verified(state, m.error.empty(), m.error)) return;
-  const DenseLayer& layer = m.opened.model.policy_layers[0];
+  const DenseLayer& layer = m.opened.model().policy_layers[0];
   const tools::DenseSpec& spec = m.spec.policy[0];
   const std::vector<float> in = random_rows(1, inputs, inputs);
   std::vector<float> out(outputs);

@@ -61,7 +61,7 @@ void BM_Filter2dIncremental(benchmark::State& state) {
   if (!verified(state, m.error.empty(), m.error)) return;
   SpectralWindow window;
   std::unique_ptr<tools::AlignedBytes> memory;
-  if (!verified(state, init_in_own_arena(window, m.opened.model, memory), "SpectralWindow init"))
+  if (!verified(state, init_in_own_arena(window, m.opened.model(), memory), "SpectralWindow init"))
     return;
   const std::vector<float> rows = random_rows(kRows, d, 1);
   std::vector<float> out(d);
@@ -119,7 +119,7 @@ void BM_Filter1dFoldedFir(benchmark::State& state) {
   if (!verified(state, m.error.empty(), m.error)) return;
   TemporalWindow window;
   std::unique_ptr<tools::AlignedBytes> memory;
-  if (!verified(state, init_in_own_arena(window, m.opened.model, memory), "TemporalWindow init"))
+  if (!verified(state, init_in_own_arena(window, m.opened.model(), memory), "TemporalWindow init"))
     return;
   const std::vector<float> rows = random_rows(kRows, d, 1);
   std::vector<float> out(d);

@@ -33,7 +33,7 @@ void BM_LipsNetJacobian(benchmark::State& state, blob::LipschitzK k) {
   if (!verified(state, m.error.empty(), m.error)) return;
   LipschitzHead head;
   std::unique_ptr<tools::AlignedBytes> memory;
-  if (!verified(state, init_in_own_arena(head, m.opened.model, memory), "LipschitzHead init"))
+  if (!verified(state, init_in_own_arena(head, m.opened.model(), memory), "LipschitzHead init"))
     return;
   const std::vector<float> rows = random_rows(kRows, kObsDim, 6);
   std::vector<float> out(kActionDim);
@@ -54,7 +54,7 @@ void BM_LipsNetJacobian(benchmark::State& state, blob::LipschitzK k) {
 void BM_LipsNetForwardOnly(benchmark::State& state) {
   BuiltModel& m = lipsnet_model(blob::LipschitzK::kGlobal);
   if (!verified(state, m.error.empty(), m.error)) return;
-  const Model& model = m.opened.model;
+  const Model& model = m.opened.model();
   const std::vector<float> rows = random_rows(kRows, kObsDim, 6);
   std::vector<float> ping(model.widest_layer()), pong(model.widest_layer());
   const float* y =

@@ -32,7 +32,7 @@ void BM_PolicyStepObsLen(benchmark::State& state) {
   const auto obs_len = static_cast<uint32_t>(state.range(0));
   BuiltModel& m = sweep_model(obs_len);  // its self-test checked it against the double reference
   if (!verified(state, m.error.empty(), m.error)) return;
-  Policy& policy = m.opened.policy;
+  Policy& policy = m.opened.policy();
   const std::vector<float> rows = random_rows(kRows, kObsDim, 3);
   std::vector<float> action(kActionDim);
   policy.reset();
@@ -54,12 +54,12 @@ void BM_FullRecomputeStepObsLen(benchmark::State& state) {
   const auto obs_len = static_cast<uint32_t>(state.range(0));
   BuiltModel& m = sweep_model(obs_len);
   if (!verified(state, m.error.empty(), m.error)) return;
-  FullRecomputeStep naive(m.spec, m.opened.model);
+  FullRecomputeStep naive(m.spec, m.opened.model());
   if (!verified(state, naive.ok(), "full recompute step supports the model")) return;
   const std::vector<float> rows = random_rows(kRows, kObsDim, 3);
   std::vector<float> action(kActionDim), expected(kActionDim);
   // The same stream through both, past a full window: the same actions, so the same computation.
-  Policy& policy = m.opened.policy;
+  Policy& policy = m.opened.policy();
   policy.reset();
   double worst = 0.0;
   for (uint32_t t = 0; t < obs_len + 3; ++t) {

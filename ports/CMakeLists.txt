@@ -1,6 +1,5 @@
 # Everything that touches an operating system. runtime/ never depends on this.
 add_library(flipnet_port_linux STATIC
-  linux/file_bytes.cc
   linux/loaded_policy.cc
   linux/can_port_error.cc
   linux/can_id_filters.cc

@@ -1,15 +1,16 @@
-// A blob file turned into a running Policy: file bytes, validated view, prepared model and an
-// arena sized by the model, owned together. What every Linux program (replay, latency, ECU
-// firmware) does at start, in one place.
+// A blob turned into a running Policy: bytes (read from a file into 16-byte aligned memory, or a
+// blob already in memory), validated view, prepared model and an arena sized by the model, owned
+// together. What every Linux program (replay, latency, ECU firmware), the tests and bench/ do at
+// start, in one place.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
-#include "ports/linux/file_bytes.h"
 #include "runtime/blob_view.h"
 #include "runtime/model.h"
 #include "runtime/policy.h"
+#include "runtime/span.h"
 
 namespace flipnet::linux_port {
 
@@ -20,17 +21,25 @@ class LoadedPolicy {
   LoadedPolicy& operator=(const LoadedPolicy&) = delete;
   ~LoadedPolicy();
 
-  // Reads, validates, prepares and inits; runs the blob's self-test when `self_test` is true
-  // (a blob without one passes). On failure writes "PATH: reason" to `error`. Call it once.
+  // Reads the file, then opens its bytes as open() does. On failure writes "PATH: reason" to
+  // `error`. Call load or open once.
   bool load(const char* path, bool self_test, char* error, size_t error_size);
+
+  // Validates, prepares and inits on `bytes` (16-byte aligned; they must outlive this object);
+  // runs the blob's self-test when `self_test` is true (a blob without one passes). On failure
+  // writes "blob: reason" to `error` (which may be null with error_size 0).
+  bool open(ByteSpan bytes, bool self_test = false, char* error = nullptr, size_t error_size = 0);
 
   Policy& policy() { return policy_; }
   const Model& model() const { return model_; }
   const BlobView& view() const { return view_; }
   size_t arena_size() const { return arena_size_; }
+  MutableByteSpan arena() const { return MutableByteSpan(arena_, arena_size_); }
 
  private:
-  FileBytes file_;
+  bool open_as(const char* name, ByteSpan bytes, bool self_test, char* error, size_t error_size);
+
+  uint8_t* file_ = nullptr;  // load's bytes, 16-byte aligned
   BlobView view_;
   Model model_;
   Policy policy_;

@@ -45,6 +45,6 @@ target_compile_definitions(test_control PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_LOOP_TEST_MLP_BLOB="${control_dir}/mlp.flip"
   FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(test_control PRIVATE flipnet_control flipnet_dbc flipnet_aligned_bytes flipnet_allocation_counter
-  flipnet_catch_main Threads::Threads)
+target_link_libraries(test_control PRIVATE flipnet_control flipnet_dbc flipnet_aligned_bytes
+  flipnet_port_linux flipnet_allocation_counter flipnet_catch_main Threads::Threads)
 catch_discover_tests(test_control TEST_PREFIX "control.")

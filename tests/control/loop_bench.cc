@@ -59,7 +59,7 @@ bool FakeBus::send(const can::CanFrame& frame) {
 
 LoopBench::LoopBench(BenchModel kind) : blob(read_blob(kind)) {
   REQUIRE(opened.open(blob.span()));
-  REQUIRE(can::prepare_io_binding(opened.view, opened.model, &binding).ok());
+  REQUIRE(can::prepare_io_binding(opened.view(), opened.model(), &binding).ok());
   lateral_message = binding.find_message_by_name("LK_Lateral");
   heading_message = binding.find_message_by_name("LK_Heading");
   steer_message = binding.find_message_by_name("LK_SteerCmd");
@@ -81,7 +81,7 @@ LoopConfig LoopBench::default_config() const {
 }
 
 Status LoopBench::start(const LoopConfig& config) {
-  return loop->init(opened.policy, binding, config, bus, clock, &events);
+  return loop->init(opened.policy(), binding, config, bus, clock, &events);
 }
 
 void LoopBench::queue_lateral(double lateral, int64_t at_ns, bool corrupt_crc) {
@@ -153,7 +153,7 @@ ReferencePolicy::ReferencePolicy(const LoopBench& bench)
 float ReferencePolicy::step(float lateral, float heading) {
   const float observation[2] = {lateral, heading};
   float action = 0.0f;
-  REQUIRE(opened.policy.step({observation, 2}, {&action, 1}).ok());
+  REQUIRE(opened.policy().step({observation, 2}, {&action, 1}).ok());
   return action;
 }
 

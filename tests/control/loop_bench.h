@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "ports/linux/opened_policy.h"
+#include "ports/linux/loaded_policy.h"
 #include "runtime/can/io_binding.h"
 #include "runtime/control/control_loop.h"
 #include "tools/common/aligned_bytes.h"
@@ -64,7 +64,7 @@ struct LoopBench {
   // The one action frame among `frames` (fails the test if there is not exactly one).
   double steer_in(const std::vector<can::CanFrame>& frames) const;
 
-  flipnet::linux_port::OpenedPolicy opened;
+  flipnet::linux_port::LoadedPolicy opened;
   tools::AlignedBytes blob;  // 16-byte aligned, as BlobView::open needs on every target
   can::IoBinding binding;
   FakeBus bus;
@@ -80,7 +80,7 @@ struct LoopBench {
 struct ReferencePolicy {
   explicit ReferencePolicy(const LoopBench& bench);
   float step(float lateral, float heading);
-  flipnet::linux_port::OpenedPolicy opened;
+  flipnet::linux_port::LoadedPolicy opened;
   tools::AlignedBytes blob;  // 16-byte aligned, as BlobView::open needs on every target
 };
 

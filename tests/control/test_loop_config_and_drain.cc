@@ -102,13 +102,13 @@ TEST_CASE("a trigger timeout cycle sends the safe action and keeps state and win
     bench.cycle(t);
   }
   REQUIRE(bench.loop->state() == EcuState::kRun);
-  REQUIRE(bench.opened.policy.steps_since_reset() == 20);
+  REQUIRE(bench.opened.policy().steps_since_reset() == 20);
   // One trigger missing (a corrupted frame, a late sensor): this cycle only.
   bench.loop->note_timeout_cycle();
   auto frames = bench.cycle(t + 10 * kMs);
   CHECK(bench.loop->state() == EcuState::kRun);
   CHECK(bench.steer_in(frames) == 0.0);
-  CHECK(bench.opened.policy.steps_since_reset() == 20);  // the held value was not stepped on
+  CHECK(bench.opened.policy().steps_since_reset() == 20);  // the held value was not stepped on
   CHECK(bench.loop->statistics().timeout_cycles == 1);
   CHECK(bench.loop->statistics().stale_cycles == 0);
   t += 20 * kMs;

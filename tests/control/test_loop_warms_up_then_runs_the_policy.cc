@@ -36,7 +36,7 @@ TEST_CASE("WARMUP lasts until the window holds obs_len observations, then RUN fo
   LoopBench bench;
   ReferencePolicy reference(bench);
   REQUIRE(bench.start().ok());
-  const uint32_t obs_len = bench.opened.model.obs_len;
+  const uint32_t obs_len = bench.opened.model().obs_len;
   REQUIRE(obs_len == 16);
   int64_t t = 0;
   for (uint32_t k = 0; k < obs_len + 40; ++k) {
@@ -70,7 +70,7 @@ TEST_CASE("a model without a window (MLP) runs from the first complete observati
           "[loop][states]") {
   LoopBench bench(BenchModel::kMlp);
   ReferencePolicy reference(bench);
-  REQUIRE(bench.opened.model.obs_len == 1);
+  REQUIRE(bench.opened.model().obs_len == 1);
   REQUIRE(bench.start().ok());
   bench.queue_sensors(0.2, -1.0, 9 * kMs);
   const auto frames = bench.cycle(10 * kMs);

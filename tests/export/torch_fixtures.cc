@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "ports/linux/opened_policy.h"
+#include "ports/linux/loaded_policy.h"
 #include "tools/common/aligned_bytes.h"
 #include "tools/export/reference_policy.h"
 
@@ -35,9 +35,9 @@ void check_actions_match_pytorch(const ExportResult& r, const std::string& expec
   INFO(expected_name);
   const nlohmann::json& expected = expected_json().at(expected_name);
   AlignedBytes bytes(r.blob);
-  flipnet::linux_port::OpenedPolicy opened;
+  flipnet::linux_port::LoadedPolicy opened;
   REQUIRE(opened.open(bytes.span()));
-  Policy& policy = opened.policy;
+  Policy& policy = opened.policy();
   REQUIRE(r.spec.obs_len == 1);  // each observation stands alone
   const auto& observations = expected.at("observations");
   const auto& actions = expected.at("actions");

@@ -46,6 +46,6 @@ endif()
 target_compile_options(test_golden_streaming PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_golden_streaming PRIVATE ${FLIPNET_TEST_DEFINITIONS}
   FLIPNET_STREAM_DIVISOR=${stream_divisor})
-target_link_libraries(test_golden_streaming PRIVATE flipnet_export flipnet_aligned_bytes flipnet_allocation_counter
-  flipnet_catch_main)
+target_link_libraries(test_golden_streaming PRIVATE flipnet_export flipnet_aligned_bytes
+  flipnet_port_linux flipnet_allocation_counter flipnet_catch_main)
 catch_discover_tests(test_golden_streaming TEST_PREFIX "golden." PROPERTIES LABELS golden)

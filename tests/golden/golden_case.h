@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "ports/linux/opened_policy.h"
+#include "ports/linux/loaded_policy.h"
 #include "tools/common/aligned_bytes.h"
 #include "tools/export/exporter.h"
 
@@ -14,7 +14,7 @@ namespace flipnet::testing {
 struct RunningCase {
   tools::ExportResult exported;
   std::unique_ptr<tools::AlignedBytes> blob;
-  linux_port::OpenedPolicy opened;
+  linux_port::LoadedPolicy opened;
 };
 
 inline tools::ExportOptions flipnet_options(tools::FftFlag fft, blob::Activation hidden,

@@ -38,7 +38,7 @@ void check_stream(const StreamCase& sc) {
   auto c = flipnet::testing::run_golden_case(sc.name, options);
   REQUIRE(c != nullptr);
   flipnet::tools::ReferencePolicy reference(c->exported.spec);
-  const uint32_t d = c->opened.model.obs_dim, a = c->opened.model.action_dim;
+  const uint32_t d = c->opened.model().obs_dim, a = c->opened.model().action_dim;
   std::mt19937 rng(7);
   std::normal_distribution<float> normal(0.0f, 1.0f);
   std::vector<float> obs(d), action(a);
@@ -49,14 +49,14 @@ void check_stream(const StreamCase& sc) {
   INFO(steps << " steps");
   for (int t = 0; t < steps; ++t) {
     if (t == steps / 2) {  // a reset must forget the whole history, padding included
-      c->opened.policy.reset();
+      c->opened.policy().reset();
       reference.reset();
     }
     for (uint32_t i = 0; i < d; ++i) {
       obs[i] = normal(rng);
       obs64[i] = obs[i];
     }
-    REQUIRE(c->opened.policy.step({obs.data(), obs.size()}, {action.data(), action.size()}).ok());
+    REQUIRE(c->opened.policy().step({obs.data(), obs.size()}, {action.data(), action.size()}).ok());
     const auto expected = reference.step(obs64);
     for (uint32_t i = 0; i < a; ++i) {
       worst = std::fmax(

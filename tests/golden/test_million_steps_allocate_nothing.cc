@@ -26,7 +26,7 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
   INFO("case " << name << ", " << steps << " steps");
   auto c = flipnet::testing::run_golden_case(name, options);
   REQUIRE(c != nullptr);
-  const uint32_t d = c->opened.model.obs_dim, a = c->opened.model.action_dim;
+  const uint32_t d = c->opened.model().obs_dim, a = c->opened.model().action_dim;
   // A recorded-looking stream: a few hundred distinct rows cycled, prepared before counting.
   std::mt19937 rng(11);
   std::normal_distribution<float> normal(0.0f, 1.0f);
@@ -37,9 +37,9 @@ void check_allocation_free(const char* name, const flipnet::tools::ExportOptions
 
   flipnet::testing::AllocationCounter counter;
   for (uint64_t t = 0; t < steps; ++t) {
-    if (t % (steps / 10) == steps / 10 - 1) c->opened.policy.reset();
+    if (t % (steps / 10) == steps / 10 - 1) c->opened.policy().reset();
     const float* obs = rows.data() + (t % 257) * d;
-    failures += c->opened.policy.step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
+    failures += c->opened.policy().step({obs, d}, {action.data(), a}).ok() ? 0 : 1;
     checksum += action[0];
   }
   const size_t allocations = counter.stop();

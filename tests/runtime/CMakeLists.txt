@@ -9,5 +9,6 @@ add_executable(test_runtime
 )
 target_compile_options(test_runtime PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_allocation_counter flipnet_catch_main)
+target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_port_linux flipnet_allocation_counter
+  flipnet_catch_main)
 catch_discover_tests(test_runtime)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ports/linux/opened_policy.h"
+#include "ports/linux/loaded_policy.h"
 #include "runtime/blob_format.h"
 #include "runtime/blob_view.h"
 #include "runtime/crc32.h"

@@ -24,9 +24,9 @@ ErrorCode open_code(BlobFixture& f) {
 
 TEST_CASE("the shipped blob opens, prepares, inits and passes its self-test", "[blob]") {
   BlobFixture f;
-  flipnet::linux_port::OpenedPolicy opened;
+  flipnet::linux_port::LoadedPolicy opened;
   REQUIRE(opened.open(f.span()));
-  REQUIRE(opened.policy.run_self_test().ok());
+  REQUIRE(opened.policy().run_self_test().ok());
 }
 
 TEST_CASE("every truncation of a blob is refused", "[blob]") {
@@ -156,10 +156,10 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
       f.data()[at] = static_cast<uint8_t>(rng());
     }
     f.reseal();
-    flipnet::linux_port::OpenedPolicy opened;
+    flipnet::linux_port::LoadedPolicy opened;
     if (!opened.open(f.span())) continue;
     float obs[2] = {0.5f, -0.25f}, action[1] = {0};
-    for (int s = 0; s < 10; ++s) (void)opened.policy.step({obs, 2}, {action, 1});
+    for (int s = 0; s < 10; ++s) (void)opened.policy().step({obs, 2}, {action, 1});
     ++accepted;
   }
   // Mutations that hit only weights or metadata are legitimately accepted; most are not.
@@ -168,12 +168,12 @@ TEST_CASE("re-sealed random corruption is refused or runs, never crashes", "[blo
 
 TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
   BlobFixture f;
-  flipnet::linux_port::OpenedPolicy opened;
+  flipnet::linux_port::LoadedPolicy opened;
   REQUIRE(opened.open(f.span()));
   flipnet::Policy fresh;
   float obs[3] = {0.1f, 0.2f, 0.3f}, action[2] = {7.0f, 7.0f};
   CHECK(fresh.step({obs, 2}, {action, 1}).code == ErrorCode::kNotInitialized);
-  flipnet::Policy& policy = opened.policy;
+  flipnet::Policy& policy = opened.policy();
   CHECK(policy.step({obs, 3}, {action, 1}).code == ErrorCode::kBadArgument);
   CHECK(policy.step({obs, 2}, {action, 2}).code == ErrorCode::kBadArgument);
   CHECK(policy.step({nullptr, 2}, {action, 1}).code == ErrorCode::kBadArgument);
@@ -184,7 +184,8 @@ TEST_CASE("step refuses buffers whose lengths are not the model's", "[blob]") {
   obs[1] = 0.2f;
   CHECK(policy.step({obs, 2}, {action, 1}).ok());
   CHECK(action[0] != 7.0f);
-  const flipnet::MutableByteSpan arena = opened.arena;
-  CHECK(fresh.init(opened.model, {arena.data + 1, arena.size}).code == ErrorCode::kArenaMisaligned);
-  CHECK(fresh.init(opened.model, {arena.data, arena.size - 1}).code == ErrorCode::kArenaTooSmall);
+  const flipnet::MutableByteSpan arena = opened.arena();
+  CHECK(fresh.init(opened.model(), {arena.data + 1, arena.size}).code ==
+        ErrorCode::kArenaMisaligned);
+  CHECK(fresh.init(opened.model(), {arena.data, arena.size - 1}).code == ErrorCode::kArenaTooSmall);
 }
