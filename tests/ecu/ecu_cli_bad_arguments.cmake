@@ -5,16 +5,11 @@
 string(REPLACE "|" ";" ECU "${ECU}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/cli_test.cmake")
 
 function(expect_failure name pattern)
-  execute_process(COMMAND ${ECU} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET
-    TIMEOUT 20)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "${name}: exit status '${rc}', expected 1 (stderr: ${err})")
-  endif()
-  if(NOT err MATCHES "^flipnet-ecu: error: .*${pattern}")
-    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
-  endif()
+  expect_cli_failure(NAME ${name} MATCHES "^flipnet-ecu: error: .*${pattern}" EXIT_CODE 1
+    TIMEOUT 20 COMMAND ${ECU} ${ARGN})
 endfunction()
 
 set(ok --model "${BLOBS}/flipnet.flip" --can vcan0)

@@ -5,19 +5,11 @@
 string(REPLACE "|" ";" LATENCY "${LATENCY}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/cli_test.cmake")
 
 function(expect_failure name pattern)
-  execute_process(COMMAND ${LATENCY} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
-    OUTPUT_VARIABLE out TIMEOUT 30)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "${name}: exit status '${rc}', expected 1 (stderr: ${err})")
-  endif()
-  if(NOT err MATCHES "^flipnet-latency: error: .*${pattern}")
-    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
-  endif()
-  if(NOT out STREQUAL "")
-    message(FATAL_ERROR "${name}: printed a report anyway: ${out}")
-  endif()
+  expect_cli_failure(NAME ${name} MATCHES "^flipnet-latency: error: .*${pattern}" EXIT_CODE 1
+    TIMEOUT 30 NO_STDOUT COMMAND ${LATENCY} ${ARGN})
 endfunction()
 
 set(small "${SOURCE_DIR}/models/benchmark/small.flip")

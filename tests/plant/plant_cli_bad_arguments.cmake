@@ -3,6 +3,7 @@
 # existing output is never replaced without --force. Variables: PLANT, SOURCE_DIR, WORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/cli_test.cmake")
 
 set(dbc "${SOURCE_DIR}/models/lane-keeping/lane-keeping.dbc")
 set(bus --can flipnetnosuch0)
@@ -11,17 +12,9 @@ set(binding --dbc "${dbc}" --obs LateralError,HeadingError --act SteerRequest
 set(good --plant lane-keeping ${bus} ${binding})
 
 function(expect_failure name pattern)
-  execute_process(COMMAND "${PLANT}" ${ARGN} --json "${WORK_DIR}/${name}.json"
-    RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit status 0, expected a failure")
-  endif()
-  if(NOT err MATCHES "^flipnet-plant: error: .*${pattern}")
-    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
-  endif()
-  if(EXISTS "${WORK_DIR}/${name}.json")
-    message(FATAL_ERROR "${name}: wrote output anyway")
-  endif()
+  expect_cli_failure(NAME ${name} MATCHES "^flipnet-plant: error: .*${pattern}"
+    COMMAND "${PLANT}" ${ARGN} --json "${WORK_DIR}/${name}.json"
+    NOT_WRITTEN "${WORK_DIR}/${name}.json")
 endfunction()
 
 expect_failure(no_plant "--plant is required" ${bus} ${binding})

@@ -3,19 +3,12 @@
 # BLOB_DIR (the blobs of make_sim_test_blobs), WORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/cli_test.cmake")
 
 function(expect_failure name pattern)
-  execute_process(COMMAND "${SIM}" ${ARGN} --json "${WORK_DIR}/${name}.json"
-    RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit status 0, expected a failure")
-  endif()
-  if(NOT err MATCHES "^flipnet-sim: error: .*${pattern}")
-    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
-  endif()
-  if(EXISTS "${WORK_DIR}/${name}.json")
-    message(FATAL_ERROR "${name}: wrote output anyway")
-  endif()
+  expect_cli_failure(NAME ${name} MATCHES "^flipnet-sim: error: .*${pattern}"
+    COMMAND "${SIM}" ${ARGN} --json "${WORK_DIR}/${name}.json"
+    NOT_WRITTEN "${WORK_DIR}/${name}.json")
 endfunction()
 
 set(lqr --controller lqr)

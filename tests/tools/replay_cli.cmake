@@ -6,20 +6,14 @@
 string(REPLACE "|" ";" REPLAY "${REPLAY}")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/../support/cli_test.cmake")
 
 function(expect_failure name input pattern)
   file(WRITE "${WORK_DIR}/${name}.csv" "${input}")
-  execute_process(COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/${name}.csv"
-    --output "${WORK_DIR}/${name}.out.csv" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit status 0, expected a failure")
-  endif()
-  if(NOT err MATCHES "${pattern}")
-    message(FATAL_ERROR "${name}: message '${err}' does not match '${pattern}'")
-  endif()
-  if(EXISTS "${WORK_DIR}/${name}.out.csv" OR EXISTS "${WORK_DIR}/${name}.out.csv.partial")
-    message(FATAL_ERROR "${name}: left partial output behind")
-  endif()
+  expect_cli_failure(NAME ${name} MATCHES "${pattern}"
+    COMMAND ${REPLAY} "${BLOB}" --input "${WORK_DIR}/${name}.csv"
+      --output "${WORK_DIR}/${name}.out.csv"
+    NOT_WRITTEN "${WORK_DIR}/${name}.out.csv" "${WORK_DIR}/${name}.out.csv.partial")
 endfunction()
 
 expect_failure(wrong_count "0.1,0.2\n0.1,0.2,0.3\n" "${WORK_DIR}/wrong_count.csv:2: expected 2 values")
