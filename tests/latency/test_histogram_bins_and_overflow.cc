@@ -2,31 +2,35 @@
 // from p99.9 (capped at 2 x p50) and the cyclictest-shaped text.
 #include <catch2/catch.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "tools/latency/histogram.h"
 
 namespace latency = flipnet::tools::latency;
+using Histogram = flipnet::control::LatencyHistogram;
 
 TEST_CASE("samples fall into the bin of their lower edge", "[histogram]") {
-  const latency::Histogram h = latency::make_histogram({0, 99, 100, 150, 250}, 100);
-  CHECK(h.bin_ns == 100);
-  REQUIRE(h.counts.size() == 3);  // up to the largest sample
-  CHECK(h.counts[0] == 2);
-  CHECK(h.counts[1] == 2);
-  CHECK(h.counts[2] == 1);
-  CHECK(h.overflow == 0);
+  auto h = std::make_unique<Histogram>();
+  latency::record_samples({0, 99, 100, 150, 250}, 100, h.get());
+  CHECK(h->bin_width_ns() == 100);
+  REQUIRE(latency::bins_in_use(*h) == 3);  // up to the largest sample
+  CHECK(h->bin(0) == 2);
+  CHECK(h->bin(1) == 2);
+  CHECK(h->bin(2) == 1);
+  CHECK(h->overflow() == 0);
 }
 
 TEST_CASE("samples past the last bin count as overflow", "[histogram]") {
   const int64_t bin = 100;
-  const int64_t end = bin * static_cast<int64_t>(latency::kMaxHistogramBins);
-  const latency::Histogram h = latency::make_histogram({5, end - 1, end, end + 5000}, bin);
-  REQUIRE(h.counts.size() == latency::kMaxHistogramBins);
-  CHECK(h.counts.front() == 1);
-  CHECK(h.counts.back() == 1);
-  CHECK(h.overflow == 2);
+  const int64_t end = bin * static_cast<int64_t>(Histogram::kBins);
+  auto h = std::make_unique<Histogram>();
+  latency::record_samples({5, end - 1, end, end + 5000}, bin, h.get());
+  REQUIRE(latency::bins_in_use(*h) == Histogram::kBins);
+  CHECK(h->bin(0) == 1);
+  CHECK(h->bin(Histogram::kBins - 1) == 1);
+  CHECK(h->overflow() == 2);
 }
 
 TEST_CASE("the automatic bin width", "[histogram]") {
@@ -39,11 +43,13 @@ TEST_CASE("the automatic bin width", "[histogram]") {
 }
 
 TEST_CASE("the text has one line per non-empty bin and the overflow", "[histogram]") {
-  latency::Histogram h;
-  h.bin_ns = 50;
-  h.counts = {0, 0, 7, 0, 1234567};
-  h.overflow = 3;
-  const std::string text = latency::histogram_text(h);
+  // Bins of 50 ns: 7 samples in bin 2, 1234567 in bin 4, 3 past the last bin.
+  std::vector<int64_t> samples(7, 100);
+  samples.insert(samples.end(), 1234567, 240);
+  samples.insert(samples.end(), 3, 50 * static_cast<int64_t>(Histogram::kBins));
+  auto h = std::make_unique<Histogram>();
+  latency::record_samples(samples, 50, h.get());
+  const std::string text = latency::histogram_text(*h);
   CHECK(text ==
         "         0.100 7\n"
         "         0.200 1234567\n"

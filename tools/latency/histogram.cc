@@ -16,37 +16,30 @@ int64_t auto_bin_ns(int64_t p50_ns, int64_t p999_ns) {
   return 1000000000;
 }
 
-Histogram make_histogram(const std::vector<int64_t>& samples, int64_t bin_ns) {
-  Histogram h;
-  h.bin_ns = std::max<int64_t>(bin_ns, 1);
-  int64_t largest = 0;
-  for (int64_t v : samples) largest = std::max(largest, v);
-  const size_t bins = std::min(static_cast<size_t>(largest / h.bin_ns) + 1, kMaxHistogramBins);
-  h.counts.assign(bins, 0);
-  for (int64_t v : samples) {
-    const int64_t bin = std::max<int64_t>(v, 0) / h.bin_ns;
-    if (static_cast<size_t>(bin) < bins) {
-      ++h.counts[static_cast<size_t>(bin)];
-    } else {
-      ++h.overflow;
-    }
-  }
-  return h;
+void record_samples(const std::vector<int64_t>& samples, int64_t bin_ns,
+                    control::LatencyHistogram* histogram) {
+  histogram->init(bin_ns);
+  for (size_t i = 0; i < samples.size(); ++i) histogram->record(samples[i], i);
 }
 
-std::string histogram_text(const Histogram& h) {
+uint32_t bins_in_use(const control::LatencyHistogram& h) {
+  const int64_t last = h.max_ns() / h.bin_width_ns();
+  return static_cast<uint32_t>(std::min<int64_t>(last + 1, control::LatencyHistogram::kBins));
+}
+
+std::string histogram_text(const control::LatencyHistogram& h) {
   std::string text;
   char line[64];
-  for (size_t i = 0; i < h.counts.size(); ++i) {
-    if (h.counts[i] == 0) continue;
-    const int64_t lower = static_cast<int64_t>(i) * h.bin_ns;
+  const uint32_t bins = bins_in_use(h);
+  for (uint32_t i = 0; i < bins; ++i) {
+    if (h.bin(i) == 0) continue;
+    const int64_t lower = static_cast<int64_t>(i) * h.bin_width_ns();
     std::snprintf(line, sizeof line, "%10lld.%03lld %llu\n", static_cast<long long>(lower / 1000),
-                  static_cast<long long>(lower % 1000),
-                  static_cast<unsigned long long>(h.counts[i]));
+                  static_cast<long long>(lower % 1000), static_cast<unsigned long long>(h.bin(i)));
     text += line;
   }
   std::snprintf(line, sizeof line, "# overflow %llu\n",
-                static_cast<unsigned long long>(h.overflow));
+                static_cast<unsigned long long>(h.overflow()));
   return text + line;
 }
 

@@ -53,7 +53,7 @@ void summarize_samples(LatencyReport* report) {
   const int64_t bin = report->plan.bin_ns != 0
                           ? report->plan.bin_ns
                           : auto_bin_ns(report->summary.p50_ns, report->summary.p999_ns);
-  report->histogram = make_histogram(report->samples, bin);
+  record_samples(report->samples, bin, &report->histogram);
   report->misses = count_misses(report->samples, report->plan.budget_ns);
   if (report->wake_ns != nullptr) report->wake = summarize(*report->wake_ns);
 }

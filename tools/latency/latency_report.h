@@ -57,7 +57,7 @@ struct LatencyReport {
   // The main series, in run order (step mode: every step's ns; --can: the answered exchanges).
   std::vector<int64_t> samples;
   SampleSummary summary;
-  Histogram histogram;
+  control::LatencyHistogram histogram;
   Misses misses;
   const std::vector<int64_t>* wake_ns = nullptr;  // step mode with a period
   SampleSummary wake;

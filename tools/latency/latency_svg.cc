@@ -141,26 +141,27 @@ Scale time_scale(double low, double high) {
 }
 
 std::string histogram_panel(const LatencyReport& r) {
-  const Histogram& h = r.histogram;
+  const control::LatencyHistogram& h = r.histogram;
+  const uint32_t bins = bins_in_use(h);
   const SampleSummary& s = r.summary;
-  const double bin = us(h.bin_ns);
+  const double bin = us(h.bin_width_ns());
   double high = us(s.max_ns) + bin;
   if (r.plan.budget_ns > 0) high = std::max(high, us(r.plan.budget_ns) * 1.02);
   const double low = std::max(us(s.min_ns), bin) * 0.98;
   const Scale x = time_scale(low, high);
   uint64_t largest = 0;
-  for (uint64_t count : h.counts) largest = std::max(largest, count);
+  for (uint32_t i = 0; i < bins; ++i) largest = std::max<uint64_t>(largest, h.bin(i));
   const Ticks y = decade_ticks(largest);
   const PlotArea area(kLeft, kHistogramTop, kPanelWidth, kPanelHeight, x.ticks, y);
   const char* what = r.has_can ? "latency [us]" : "step time [us]";
   std::string out = area.axes(std::string(what) + (x.log ? " (log)" : ""), "count (log)");
   out += "<g class=\"bars\" fill=\"#4878b0\">\n";
-  for (size_t i = 0; i < h.counts.size(); ++i) {
-    if (h.counts[i] == 0) continue;
-    const double lower = us(static_cast<int64_t>(i) * h.bin_ns);
+  for (uint32_t i = 0; i < bins; ++i) {
+    if (h.bin(i) == 0) continue;
+    const double lower = us(static_cast<int64_t>(i) * h.bin_width_ns());
     const double left = area.px(std::max(x.at(lower), x.ticks.low));
     const double right = area.px(std::min(x.at(lower + bin), x.ticks.high));
-    const double top = area.py(std::log10(static_cast<double>(h.counts[i])));
+    const double top = area.py(std::log10(static_cast<double>(h.bin(i))));
     out += "<rect x=\"" + num(left) + "\" y=\"" + num(top) + "\" width=\"" +
            num(std::max(right - left, 1.0)) + "\" height=\"" + num(area.py(y.low) - top) + "\"/>\n";
   }
@@ -172,10 +173,10 @@ std::string histogram_panel(const LatencyReport& r) {
     out +=
         text(px + 4, kHistogramTop + 14 + 14.0 * static_cast<double>(i), label(m[i]), m[i].colour);
   }
-  if (h.overflow > 0) {
+  if (h.overflow() > 0) {
     out += text(kLeft + kPanelWidth - 6, kHistogramTop + kPanelHeight - 8,
-                std::to_string(h.overflow) + " samples past the last bin (" +
-                    figure(us(static_cast<int64_t>(h.counts.size()) * h.bin_ns)) + " us)",
+                std::to_string(h.overflow()) + " samples past the last bin (" +
+                    figure(us(h.limit_ns())) + " us)",
                 "#333", "end");
   }
   return out;

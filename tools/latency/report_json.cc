@@ -25,15 +25,16 @@ void put_summary(ordered_json& j, const SampleSummary& s) {
   j["stddev_us"] = s.stddev_ns * 1e-3;
 }
 
-ordered_json histogram_json(const Histogram& h) {
+ordered_json histogram_json(const control::LatencyHistogram& h) {
   ordered_json bins = ordered_json::array();
-  for (size_t i = 0; i < h.counts.size(); ++i) {
-    if (h.counts[i] != 0) bins.push_back({us(static_cast<int64_t>(i) * h.bin_ns), h.counts[i]});
+  const uint32_t in_use = bins_in_use(h);
+  for (uint32_t i = 0; i < in_use; ++i) {
+    if (h.bin(i) != 0) bins.push_back({us(static_cast<int64_t>(i) * h.bin_width_ns()), h.bin(i)});
   }
-  return {{"bin_us", us(h.bin_ns)},
-          {"bin_count", h.counts.size()},
+  return {{"bin_us", us(h.bin_width_ns())},
+          {"bin_count", in_use},
           {"bins", bins},
-          {"overflow", h.overflow}};
+          {"overflow", h.overflow()}};
 }
 
 ordered_json can_json(const LatencyReport& r) {

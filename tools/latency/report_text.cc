@@ -114,7 +114,7 @@ std::string report_text(const LatencyReport& r) {
                  r.build.target.c_str(), r.build.build_type.c_str(), r.build.compiler.c_str(),
                  r.model.kernels.c_str(), r.machine.date.c_str());
   text += format("# histogram of %s: bin %.3f us; lower edge [us] count (empty bins left out)\n",
-                 can ? "latency" : "step time", us(r.histogram.bin_ns));
+                 can ? "latency" : "step time", us(r.histogram.bin_width_ns()));
   return text + histogram_text(r.histogram);
 }
 
