@@ -7,7 +7,7 @@
 #include "tools/can_binding/can_binding_flags.h"
 #include "tools/dbc/dbc_lookup.h"
 #include "tools/dbc/dbc_reader.h"
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/plant.h"
 
 namespace flipnet::tools::plant::testing {
 

@@ -7,7 +7,7 @@
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_parser.h"
 #include "tools/plant/bus_binding.h"
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/plant.h"
 
 namespace flipnet::tools::plant::testing {
 namespace {

@@ -9,7 +9,7 @@
 #include "tools/plant/bus_controller.h"
 #include "tools/plant/plant_report.h"
 #include "tools/sim/experiment.h"
-#include "tools/sim/report_json.h"
+#include "tools/sim/sim_report.h"
 
 namespace flipnet::tools::plant::testing {
 namespace {

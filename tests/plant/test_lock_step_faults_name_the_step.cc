@@ -9,7 +9,7 @@
 #include "tests/plant/model_binding.h"
 #include "tools/common/tool_error.h"
 #include "tools/plant/bus_controller.h"
-#include "tools/sim/closed_loop.h"
+#include "tools/sim/experiment.h"
 
 namespace flipnet::tools::plant::testing {
 namespace {

@@ -5,10 +5,9 @@
 
 #include <string>
 
-#include "tools/sim/closed_loop.h"
-#include "tools/sim/double_integrator.h"
-#include "tools/sim/lane_keeping.h"
-#include "tools/sim/lqr_controller.h"
+#include "tools/sim/controller.h"
+#include "tools/sim/experiment.h"
+#include "tools/sim/plant.h"
 #include "tools/sim/policy_controller.h"
 
 namespace sim = flipnet::tools::sim;

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
-#include "tools/sim/closed_loop.h"
-#include "tools/sim/lqr_controller.h"
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/controller.h"
+#include "tools/sim/experiment.h"
+#include "tools/sim/plant.h"
 #include "tools/sim/run_metrics.h"
 
 namespace sim = flipnet::tools::sim;

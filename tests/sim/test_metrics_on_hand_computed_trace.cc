@@ -5,7 +5,6 @@
 
 #include "tools/common/tool_error.h"
 #include "tools/sim/run_metrics.h"
-#include "tools/sim/run_statistics.h"
 
 namespace sim = flipnet::tools::sim;
 

@@ -6,8 +6,7 @@
 #include <limits>
 
 #include "tools/common/tool_error.h"
-#include "tools/sim/double_integrator.h"
-#include "tools/sim/lane_keeping.h"
+#include "tools/sim/plant.h"
 
 using flipnet::tools::ToolError;
 using flipnet::tools::sim::DoubleIntegrator;

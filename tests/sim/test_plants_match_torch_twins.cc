@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/plant.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "tools/sim/closed_loop.h"
-#include "tools/sim/double_integrator.h"
-#include "tools/sim/sim_random.h"
+#include "tools/sim/experiment.h"
+#include "tools/sim/observation_noise.h"
+#include "tools/sim/plant.h"
 
 namespace sim = flipnet::tools::sim;
 

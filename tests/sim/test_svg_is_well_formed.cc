@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "tests/support/minimal_xml.h"
-#include "tools/sim/plant_catalog.h"
-#include "tools/sim/trace_svg.h"
+#include "tools/sim/plant.h"
+#include "tools/sim/sim_report.h"
 
 namespace sim = flipnet::tools::sim;
 

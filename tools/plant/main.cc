@@ -19,9 +19,8 @@
 #include "tools/plant/plant_report.h"
 #include "tools/plant/socket_transport.h"
 #include "tools/sim/experiment.h"
-#include "tools/sim/plant_catalog.h"
-#include "tools/sim/summary_text.h"
-#include "tools/sim/trace_csv.h"
+#include "tools/sim/plant.h"
+#include "tools/sim/sim_report.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include "tools/can_binding/can_binding_flags.h"
 #include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/plant.h"
 
 namespace flipnet::tools::plant {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tools/sim/report_json.h"
+#include "tools/sim/sim_report.h"
 
 namespace flipnet::tools::plant {
 namespace {

@@ -1,22 +1,14 @@
 # flipnet-sim: software-in-the-loop simulator (host tool, exceptions allowed). Everything but
 # main.cc is the library flipnet_sim, which tests/sim links.
 add_library(flipnet_sim STATIC
-  closed_loop.cc
-  controller_choice.cc
-  double_integrator.cc
+  controller.cc
   experiment.cc
-  lane_keeping.cc
-  lqr_controller.cc
-  lqr_gain.cc
   observation_noise.cc
   plant.cc
-  plant_catalog.cc
   policy_controller.cc
   report_json.cc
   run_metrics.cc
-  run_statistics.cc
   sim_plan.cc
-  sim_random.cc
   summary_text.cc
   trace_csv.cc
   trace_svg.cc

@@ -13,12 +13,9 @@
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
 #include "tools/sim/experiment.h"
-#include "tools/sim/plant_catalog.h"
-#include "tools/sim/report_json.h"
+#include "tools/sim/plant.h"
 #include "tools/sim/sim_plan.h"
-#include "tools/sim/summary_text.h"
-#include "tools/sim/trace_csv.h"
-#include "tools/sim/trace_svg.h"
+#include "tools/sim/sim_report.h"
 
 namespace {
 

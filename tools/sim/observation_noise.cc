@@ -1,9 +1,28 @@
 #include "tools/sim/observation_noise.h"
 
+#include <cmath>
+
 #include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 
 namespace flipnet::tools::sim {
+
+double SimRandom::uniform() {
+  constexpr double kTwoToMinus53 = 1.0 / 9007199254740992.0;
+  return static_cast<double>(engine_() >> 11) * kTwoToMinus53;
+}
+
+double SimRandom::uniform(double low, double high) {
+  return low + (high - low) * uniform();
+}
+
+double SimRandom::gaussian() {
+  constexpr double kTwoPi = 6.283185307179586476925;
+  const double u1 = uniform();
+  const double u2 = uniform();
+  // 1 - u1 lies in (0, 1], so the logarithm is finite.
+  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(kTwoPi * u2);
+}
 
 NoiseSpec parse_noise_spec(const std::string& text, const std::string& flag) {
   if (text == "none") return {};

@@ -1,8 +1,8 @@
-#include "tools/sim/report_json.h"
+#include "tools/sim/sim_report.h"
 
 #include <nlohmann/json.hpp>
 
-#include "tools/sim/lqr_gain.h"
+#include "tools/sim/controller.h"
 
 namespace flipnet::tools::sim {
 namespace {

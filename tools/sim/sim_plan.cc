@@ -5,7 +5,7 @@
 
 #include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
-#include "tools/sim/plant_catalog.h"
+#include "tools/sim/plant.h"
 
 namespace flipnet::tools::sim {
 namespace {

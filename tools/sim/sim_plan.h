@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "tools/sim/controller_choice.h"
+#include "tools/sim/controller.h"
 #include "tools/sim/experiment.h"
 
 namespace flipnet::tools::sim {

@@ -1,4 +1,4 @@
-#include "tools/sim/summary_text.h"
+#include "tools/sim/sim_report.h"
 
 #include <cstdio>
 #include <optional>

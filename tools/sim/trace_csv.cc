@@ -1,4 +1,4 @@
-#include "tools/sim/trace_csv.h"
+#include "tools/sim/sim_report.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "tools/sim/trace_svg.h"
+#include "tools/sim/sim_report.h"
 
 #include <algorithm>
 #include <cstdio>
