@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "tools/common/tool_error.h"
-#include "tools/dbc/dbc_parser.h"
+#include "tools/dbc/dbc_reader.h"
 
 namespace flipnet::tools::testing {
 

@@ -11,7 +11,7 @@
 
 #include "tests/dbc/dbc_test_support.h"
 #include "tools/common/tool_error.h"
-#include "tools/dbc/dbc_parser.h"
+#include "tools/dbc/dbc_reader.h"
 
 namespace flipnet::tools::testing {
 namespace {

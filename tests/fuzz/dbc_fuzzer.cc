@@ -6,7 +6,7 @@
 
 #include "tests/fuzz/tool_input.h"
 #include "tools/dbc/dbc_listing.h"
-#include "tools/dbc/dbc_parser.h"
+#include "tools/dbc/dbc_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

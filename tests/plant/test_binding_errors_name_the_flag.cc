@@ -5,7 +5,7 @@
 
 #include "tests/plant/model_binding.h"
 #include "tools/common/tool_error.h"
-#include "tools/dbc/dbc_parser.h"
+#include "tools/dbc/dbc_reader.h"
 #include "tools/plant/bus_binding.h"
 #include "tools/sim/plant.h"
 

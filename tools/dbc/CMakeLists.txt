@@ -1,24 +1,18 @@
 # DBC reader of the host tools (docs/dbc.md): the library the exporter binds signals with, and
 # flipnet-dbc to look at a file the way the exporter sees it. Host-only: exceptions (ToolError).
 add_library(flipnet_dbc STATIC
-  dbc_attribute_parser.cc
+  dbc_annotation_parser.cc
   dbc_attributes.cc
-  dbc_comment_parser.cc
   dbc_cursor.cc
   dbc_error.cc
-  dbc_keywords.cc
   dbc_lexer.cc
   dbc_listing.cc
   dbc_lookup.cc
   dbc_message_parser.cc
   dbc_numbers.cc
   dbc_parse_state.cc
-  dbc_parser.cc
   dbc_reader.cc
   dbc_signal_layout.cc
-  dbc_signal_type_parser.cc
-  dbc_text.cc
-  dbc_value_parser.cc
 )
 target_include_directories(flipnet_dbc PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_dbc PRIVATE ${FLIPNET_WARNINGS})

@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "tools/dbc/dbc_error.h"
-#include "tools/dbc/dbc_keywords.h"
+#include "tools/dbc/dbc_lexer.h"
 #include "tools/dbc/dbc_numbers.h"
 
 namespace flipnet::tools {

@@ -1,12 +1,35 @@
 #include "tools/dbc/dbc_lexer.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <iterator>
 
+#include "tools/common/printable_text.h"
 #include "tools/dbc/dbc_error.h"
-#include "tools/dbc/dbc_text.h"
 
 namespace flipnet::tools {
 namespace {
+
+// Text inside DBC strings (comments, units, value names) arrives in whatever code page the tool
+// that wrote the file used: UTF-8 from newer tools, Windows-1252/Latin-1 from CANdb++; the model
+// holds UTF-8 only. Valid UTF-8 is kept as it is; anything else is read as Latin-1 (each byte one
+// code point), so "\xFC" becomes "ü" and no byte is lost. Decided per string: files mix both.
+std::string dbc_text_to_utf8(const std::string& bytes) {
+  if (is_valid_utf8(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size())) return bytes;
+  std::string utf8;
+  utf8.reserve(bytes.size() + bytes.size() / 4);
+  for (const char c : bytes) {
+    const auto byte = static_cast<uint8_t>(c);
+    if (byte < 0x80) {
+      utf8 += c;
+    } else {  // U+0080..U+00FF: two bytes, 110000xx 10xxxxxx
+      utf8 += static_cast<char>(0xC0 | (byte >> 6));
+      utf8 += static_cast<char>(0x80 | (byte & 0x3F));
+    }
+  }
+  return utf8;
+}
 
 bool is_word_char(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -122,6 +145,49 @@ class Lexer {
 };
 
 }  // namespace
+
+bool is_dbc_keyword(const std::string& word) {
+  // Vector's DBC grammar (the NS_ list CANdb++ writes, plus the statements themselves).
+  static const char* const kKeywords[] = {
+      "BA_",
+      "BA_DEF_",
+      "BA_DEF_DEF_",
+      "BA_DEF_DEF_REL_",
+      "BA_DEF_REL_",
+      "BA_DEF_SGTYPE_",
+      "BA_REL_",
+      "BA_SGTYPE_",
+      "BO_",
+      "BO_TX_BU_",
+      "BS_",
+      "BU_",
+      "BU_BO_REL_",
+      "BU_EV_REL_",
+      "BU_SG_REL_",
+      "CAT_",
+      "CAT_DEF_",
+      "CM_",
+      "ENVVAR_DATA_",
+      "EV_",
+      "EV_DATA_",
+      "FILTER",
+      "NS_",
+      "NS_DESC_",
+      "SGTYPE_",
+      "SGTYPE_VAL_",
+      "SG_",
+      "SG_MUL_VAL_",
+      "SIGTYPE_VALTYPE_",
+      "SIG_GROUP_",
+      "SIG_TYPE_REF_",
+      "SIG_VALTYPE_",
+      "VAL_",
+      "VAL_TABLE_",
+      "VERSION",
+  };
+  return std::any_of(std::begin(kKeywords), std::end(kKeywords),
+                     [&word](const char* keyword) { return word == keyword; });
+}
 
 std::vector<DbcToken> tokenize_dbc(const std::string& text, const std::string& file) {
   return Lexer(text, file).run();

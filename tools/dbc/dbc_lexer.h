@@ -10,7 +10,7 @@ namespace flipnet::tools {
 
 enum class DbcTokenKind {
   kWord,         // a run of [A-Za-z0-9_.+-]: names, numbers, "1+" of "@1+", "3-5" of SG_MUL_VAL_
-  kString,       // "...", unescaped and converted to UTF-8 (dbc_text.h)
+  kString,       // "...", unescaped and converted to UTF-8 (dbc_lexer.cc)
   kPunctuation,  // one of : ; | @ ( ) [ ] ,
   kEnd,          // after the last token
 };
@@ -27,5 +27,10 @@ struct DbcToken {
 // kEnd token. Throws ToolError "FILE:LINE: ..." for a character outside strings that no DBC
 // token has and for a string that never ends.
 std::vector<DbcToken> tokenize_dbc(const std::string& text, const std::string& file);
+
+// The words that start a DBC statement. The reader needs the full list, not just the statements
+// it reads: a keyword at the start of a line ends a statement whose ';' is missing, and a word
+// that is not a keyword where a statement should start is an error rather than skipped.
+bool is_dbc_keyword(const std::string& word);
 
 }  // namespace flipnet::tools

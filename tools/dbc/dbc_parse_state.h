@@ -1,6 +1,7 @@
-// What the statement parsers (dbc_*_parser.cc) share while one file is read: the cursor, the
-// database being built, the message index by DBC id and the attributes, which are applied only
-// once the whole file is read because BA_DEF_DEF_ defaults may come after the BA_ values.
+// What the statement parsers (dbc_*_parser.cc, dbc_attributes.cc) share while one file is read: the
+// cursor, the database being built, the message index by DBC id and the attributes, which are
+// applied only once the whole file is read because BA_DEF_DEF_ defaults may come after the BA_
+// values.
 #pragma once
 
 #include <cstdint>
