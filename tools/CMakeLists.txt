@@ -3,6 +3,7 @@
 # other host tools need libzip and OpenSSL and run on the build machine; their libraries are
 # built for the target too when the tests are, because the target's tests link them.
 add_subdirectory(common)
+add_subdirectory(can_peer)
 add_subdirectory(replay)
 add_subdirectory(ecu)
 add_subdirectory(latency)

@@ -10,9 +10,10 @@
 #include "ports/linux/loaded_policy.h"
 #include "runtime/can/io_binding.h"
 #include "runtime/can/observation_slots.h"
+#include "tools/can_peer/sensor_frames.h"
 #include "tools/common/tool_error.h"
+#include "tools/latency/can_target.h"
 #include "tools/latency/input_rows.h"
-#include "tools/latency/sensor_frames.h"
 
 namespace latency = flipnet::tools::latency;
 namespace lp = flipnet::linux_port;
@@ -80,7 +81,7 @@ TEST_CASE("sensor frames from the binding pass the runtime's receive side", "[ca
   REQUIRE(can::prepare_io_binding(loaded.view(), loaded.model(), &binding).ok());
   const uint32_t trigger = binding.find_message_by_name("LK_Sensors");
   REQUIRE(trigger != can::kNoMessage);
-  latency::SensorFrames sensors(binding, trigger);
+  flipnet::tools::SensorFrames sensors(latency::sensor_messages(binding, trigger));
   REQUIRE(sensors.count() == 1);
   can::ObservationSlots slots;
   REQUIRE(slots.init(binding).ok());
@@ -89,7 +90,7 @@ TEST_CASE("sensor frames from the binding pass the runtime's receive side", "[ca
   const double expected[3][2] = {{0.1235, -2.5}, {-0.75, 10.0}, {16.3835, -32.768}};
   for (int r = 0; r < 3; ++r) {
     can::CanFrame frame;
-    const uint32_t moved = sensors.encode(rows[r], &frame);
+    const uint32_t moved = sensors.encode(rows[r], 2, &frame);
     CHECK(moved == (r == 2 ? 2u : 0u));  // the last row lies outside both DBC ranges
     sensors.protect(0, frame);
     CHECK(frame.data[2] == r);  // the E2E counter byte (header at byte 0)

@@ -9,7 +9,7 @@
 #include "runtime/can/io_binding.h"
 #include "runtime/can/observation_slots.h"
 #include "tests/plant/model_binding.h"
-#include "tools/plant/sensor_frames.h"
+#include "tools/can_peer/sensor_frames.h"
 
 namespace flipnet::tools::plant::testing {
 namespace {
@@ -48,7 +48,7 @@ TEST_CASE("a sensor frame the plant encodes is read by the runtime as the quanti
           {0.123456f, -1.23456f}, {-0.9876f, 2.71828f}, {0.0f, 0.00049f}, {1.5f, -0.00011f}};
       int64_t now = 1000000000;
       for (const std::vector<float>& obs : observations) {
-        const std::vector<can::CanFrame> frames = sensors.encode(obs);
+        const std::vector<can::CanFrame> frames = sensors.next_frames(obs);
         REQUIRE(frames.size() == 1);
         CHECK(ecu.slots.accept(frames[0], now) == can::FrameVerdict::kUpdated);
         CHECK(ecu.slots.e2e_status(0) == can::E2eP05Status::kOk);
@@ -69,7 +69,8 @@ TEST_CASE("an observation beyond its signal's range goes out as the range's end,
   const auto m = model_binding("double-integrator");
   EcuReceiveSide ecu(m->blob_path);
   SensorFrames sensors(m->binding.sensors);
-  REQUIRE(ecu.slots.accept(sensors.encode({7.0f, -9.0f})[0], 1) == can::FrameVerdict::kUpdated);
+  REQUIRE(ecu.slots.accept(sensors.next_frames({7.0f, -9.0f})[0], 1) ==
+          can::FrameVerdict::kUpdated);
   CHECK(ecu.slots.values()[0] == static_cast<float>(6.5534));
   CHECK(ecu.slots.values()[1] == static_cast<float>(-6.5536));
   CHECK(sensors.clamped_count() == 2);
@@ -79,11 +80,11 @@ TEST_CASE("a sensor frame sent twice unchanged is refused by the runtime's E2E c
   const auto m = model_binding("lane-keeping");
   EcuReceiveSide ecu(m->blob_path);
   SensorFrames sensors(m->binding.sensors);
-  const can::CanFrame frame = sensors.encode({0.5f, 1.0f})[0];
+  const can::CanFrame frame = sensors.next_frames({0.5f, 1.0f})[0];
   CHECK(ecu.slots.accept(frame, 1) == can::FrameVerdict::kUpdated);
   CHECK(ecu.slots.accept(frame, 2) == can::FrameVerdict::kE2eRejected);
   // which is why the plant encodes (and counts) every repeat of a warm-up observation afresh
-  CHECK(ecu.slots.accept(sensors.encode({0.5f, 1.0f})[0], 3) == can::FrameVerdict::kUpdated);
+  CHECK(ecu.slots.accept(sensors.next_frames({0.5f, 1.0f})[0], 3) == can::FrameVerdict::kUpdated);
 }
 
 }  // namespace

@@ -16,13 +16,12 @@ add_library(flipnet_latency STATIC
   report_json.cc
   report_text.cc
   resource_usage.cc
-  sensor_frames.cc
   statistics.cc
   step_measurement.cc
 )
 target_include_directories(flipnet_latency PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_latency PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_latency PUBLIC flipnet_port_linux flipnet_heap_call_counter
+target_link_libraries(flipnet_latency PUBLIC flipnet_port_linux flipnet_can_peer flipnet_heap_call_counter
   flipnet_observation_csv flipnet_svg_plot flipnet_tool_files
   PRIVATE flipnet_number_text nlohmann_json::nlohmann_json)
 

@@ -8,9 +8,10 @@
 #include "ports/linux/can_socket.h"
 #include "ports/linux/monotonic_clock.h"
 #include "ports/linux/realtime_to_monotonic.h"
+#include "tools/can_peer/sensor_frames.h"
 #include "tools/common/tool_error.h"
 #include "tools/latency/absolute_sleep.h"
-#include "tools/latency/sensor_frames.h"
+#include "tools/latency/can_target.h"
 
 namespace flipnet::tools::latency {
 namespace {
@@ -50,7 +51,10 @@ class Exchanger {
  public:
   Exchanger(const can::IoBinding& binding, const InputRows& rows, const CanProbeConfig& config,
             CanProbeRun* run)
-      : binding_(binding), config_(config), run_(run), sensors_(binding, config.trigger) {
+      : binding_(binding),
+        config_(config),
+        run_(run),
+        sensors_(sensor_messages(binding, config.trigger)) {
     std::vector<lp::CanRxId> all;
     bool needs_fd = false;
     for (uint32_t m = 0; m < binding.message_count; ++m) {
@@ -63,7 +67,8 @@ class Exchanger {
     // Every row's frames encoded now: the exchange only stamps E2E and sends.
     table_.resize(rows.count() * sensors_.count());
     for (size_t r = 0; r < rows.count(); ++r)
-      run->values_moved_into_range += sensors_.encode(rows.row(r), &table_[r * sensors_.count()]);
+      run->values_moved_into_range +=
+          sensors_.encode(rows.row(r), rows.width, &table_[r * sensors_.count()]);
     rows_ = rows.count();
   }
 

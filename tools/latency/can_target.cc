@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <utility>
 
 #include "tools/common/tool_error.h"
 
@@ -44,6 +45,31 @@ uint32_t resolve_trigger(const std::string& text, const can::IoBinding& binding)
                     "received: " + known);
   }
   return m;
+}
+
+std::vector<BusMessage> sensor_messages(const can::IoBinding& binding, uint32_t trigger) {
+  std::vector<uint32_t> order;
+  for (uint32_t m = 0; m < binding.message_count; ++m) {
+    if (binding.is_receive(m) && m != trigger) order.push_back(m);
+  }
+  order.push_back(trigger);
+  std::vector<BusMessage> messages;
+  for (const uint32_t m : order) {
+    const blob::MessageRecord& record = binding.messages[m];
+    BusMessage message;
+    message.name = binding.message_name(m);
+    message.id = record.id;
+    message.extended = record.extended != 0;
+    message.fd = record.fd != 0;
+    message.length = record.length;
+    for (uint32_t s = record.first_signal; s < record.first_signal + record.signal_count; ++s) {
+      const blob::SignalRecord& signal = binding.signals[s];
+      message.signals.push_back({binding.signal_name(s), signal.model_index, signal.layout});
+    }
+    if (binding.has_e2e(m)) message.e2e = record.e2e;
+    messages.push_back(std::move(message));
+  }
+  return messages;
 }
 
 }  // namespace flipnet::tools::latency

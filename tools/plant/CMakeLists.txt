@@ -16,14 +16,13 @@ add_library(flipnet_plant STATIC
   ecu_status.cc
   plant_plan.cc
   plant_report.cc
-  sensor_frames.cc
   socket_transport.cc
 )
 target_include_directories(flipnet_plant PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_plant PRIVATE ${FLIPNET_WARNINGS})
 # PUBLIC: what its headers include; the binding rules and file writes only its sources use.
 target_link_libraries(flipnet_plant
-  PUBLIC flipnet_sim flipnet_dbc flipnet_port_linux nlohmann_json::nlohmann_json
+  PUBLIC flipnet_sim flipnet_dbc flipnet_can_peer flipnet_port_linux nlohmann_json::nlohmann_json
   PRIVATE flipnet_can_binding flipnet_number_text flipnet_tool_files)
 
 add_executable(flipnet-plant main.cc)

@@ -159,15 +159,6 @@ StatusLayout status_layout(const DbcDatabase& db, const std::string& name,
 
 }  // namespace
 
-can::CanFrame BusMessage::empty_frame() const {
-  can::CanFrame frame{};
-  frame.id = id;
-  frame.extended = extended ? 1 : 0;
-  frame.fd = fd ? 1 : 0;
-  frame.length = length;
-  return frame;
-}
-
 BusBinding make_bus_binding(const DbcDatabase& db, const BindingFlags& flags,
                             const sim::Plant& plant) {
   const sim::PlantInfo& info = plant.info();

@@ -13,31 +13,11 @@
 #include "runtime/can/can_frame.h"
 #include "runtime/can/e2e_profile05.h"
 #include "runtime/can/signal_layout.h"
+#include "tools/can_peer/sensor_frames.h"
 #include "tools/dbc/dbc_model.h"
 #include "tools/sim/plant.h"
 
 namespace flipnet::tools::plant {
-
-struct BoundSignalLayout {
-  std::string name;
-  size_t index = 0;  // observation or action component
-  can::SignalLayout layout{};
-};
-
-struct BusMessage {
-  std::string name;
-  uint32_t id = 0;
-  bool extended = false;
-  bool fd = false;
-  uint8_t length = 0;
-  std::vector<BoundSignalLayout> signals;  // in DBC order
-  std::optional<can::E2eP05Config> e2e;
-
-  bool matches(const can::CanFrame& frame) const {
-    return frame.id == id && (frame.extended != 0) == extended;
-  }
-  can::CanFrame empty_frame() const;  // id, flags, length set; payload zero
-};
 
 // The status frame: FLIPNET_State is required, the counters are read when the DBC has them.
 struct StatusLayout {

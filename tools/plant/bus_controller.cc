@@ -44,7 +44,7 @@ void BusController::drain() {
 std::optional<EcuStatus> BusController::exchange(const std::vector<float>& observation) {
   drain();
   actuators_.start_cycle();
-  for (const can::CanFrame& frame : sensors_.encode(observation)) transport_.send(frame);
+  for (const can::CanFrame& frame : sensors_.next_frames(observation)) transport_.send(frame);
   const int64_t deadline = transport_.now_ns() + timing_.reply_timeout_ns;
   while (const auto frame = transport_.receive(deadline)) {
     if (const auto status = take(*frame)) return status;

@@ -12,12 +12,12 @@
 #include <optional>
 #include <vector>
 
+#include "tools/can_peer/sensor_frames.h"
 #include "tools/plant/actuator_reader.h"
 #include "tools/plant/bus_binding.h"
 #include "tools/plant/bus_counters.h"
 #include "tools/plant/ecu_status.h"
 #include "tools/plant/frame_transport.h"
-#include "tools/plant/sensor_frames.h"
 #include "tools/sim/controller.h"
 
 namespace flipnet::tools::plant {
