@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """A clone of the repository alone must build and pass its tests, so no file of it may name a
-path outside it. Scans every text file git knows (tracked, or new and not ignored) for:
+path outside it. Scans every file git knows (tracked, or new and not ignored; of a binary file,
+its runs of printable ASCII) for:
   - relative paths with `..` that leave the repository, resolved both from the file's folder and
     from the root (docs and manifests write root-relative paths), after putting in the root for
     ${PROJECT_SOURCE_DIR}, ${CMAKE_SOURCE_DIR}, $root and ROOT, and the file's folder for
@@ -82,6 +83,14 @@ def repository_files(root):
     return sorted({name for name in listed.decode().split("\0") if name})
 
 
+def text_lines(data):
+    """A text file's lines; for a binary file (checkpoints, blobs), its runs of printable ASCII,
+    where a blob's metadata or a pickle's strings would name a path (numbered by run)."""
+    if b"\0" not in data[:8192]:
+        return data.decode("utf-8", "replace").splitlines()
+    return [run.decode("ascii") for run in re.findall(rb"[\x20-\x7e]{6,}", data)]
+
+
 def check_tree(root):
     root = pathlib.Path(root).resolve()
     problems = 0
@@ -93,15 +102,13 @@ def check_tree(root):
         if not path.is_file():
             continue  # deleted in the work tree, not yet in the index
         data = path.read_bytes()
-        if b"\0" in data[:8192]:
-            continue  # binary: checkpoints, blobs
         scanned += 1
         folder = posixpath.dirname(name)
-        for number, line in enumerate(data.decode("utf-8", "replace").splitlines(), 1):
+        for number, line in enumerate(text_lines(data), 1):
             for path_text in escapes_in_line(line, folder, lambda rel: (root / rel).exists()):
                 print(f"{name}:{number}: names a path outside the repository: {path_text}")
                 problems += 1
-    print(f"{scanned} text files scanned, {problems} paths outside the repository")
+    print(f"{scanned} files scanned, {problems} paths outside the repository")
     return 1 if problems else 0
 
 
@@ -143,7 +150,12 @@ def self_test():
         if got != caught:
             print(f"self-test: {'missed' if caught else 'wrongly flagged'} in {folder or '.'}/: {line}")
             failures += 1
-    print(f"self-test: {len(SELF_TEST) - failures} of {len(SELF_TEST)} cases right")
+    # A blob's metadata inside binary bytes is read as lines too.
+    blob = b"FLIP\0\x01\xff" + b"\nsource_path=../shared/fixtures/gops/run\n" + b"\0\x02"
+    if not any(escapes_in_line(line, "tests/fuzz", exists) for line in text_lines(blob)):
+        print("self-test: missed a path in a binary file's printable bytes")
+        failures += 1
+    print(f"self-test: {len(SELF_TEST) + 1 - failures} of {len(SELF_TEST) + 1} cases right")
     return 1 if failures else 0
 
 
