@@ -26,7 +26,7 @@ set(host_export ${host_dir}/tools/export/flipnet-export)
 ExternalProject_Add(flipnet_host_exporter
   SOURCE_DIR ${PROJECT_SOURCE_DIR}
   BINARY_DIR ${host_dir}
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DFLIPNET_BUILD_TESTS=OFF -DFLIPNET_BUILD_BENCH=OFF
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DFLIPNET_BUILD_TESTS=OFF -DFLIPNET_BUILD_MICROBENCH=OFF
   BUILD_COMMAND ${CMAKE_COMMAND} --build ${host_dir} --target flipnet-export
   BUILD_BYPRODUCTS ${host_export}
   INSTALL_COMMAND ""

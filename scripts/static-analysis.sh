@@ -27,7 +27,7 @@ if [ ! -f "$build/compile_commands.json" ]; then
   echo "static-analysis.sh: configuring $build"
   mkdir -p "$build"
   cmake -S "$root" -B "$build" -DFLIPNET_BUILD_TESTS=OFF -DFLIPNET_BUILD_TOOLS=OFF \
-        -DFLIPNET_BUILD_BENCH=OFF -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > "$build/configure.log" 2>&1 ||
+        -DFLIPNET_BUILD_MICROBENCH=OFF -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > "$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
 fi
 

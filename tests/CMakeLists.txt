@@ -31,9 +31,9 @@ endif()
 # and model cases (blobs from the host's flipnet-export, actions from the target's
 # flipnet-replay). The host tools' own tests, and the HIL bench, run in the host build.
 if(CMAKE_CROSSCOMPILING)
-  set(test_dirs runtime golden tools models can hil control ecu latency targets realtime)
+  set(test_dirs runtime golden replay models can ports/linux hil control ecu latency targets realtime)
 else()
-  set(test_dirs runtime checkpoint export golden tools models sim dbc can hil plant control ecu latency
+  set(test_dirs runtime checkpoint export golden replay models sim dbc can ports/linux hil plant control ecu latency
       targets realtime fuzz repository)
 endif()
 foreach(dir ${test_dirs})

@@ -1,7 +1,7 @@
 // A blob turned into a running Policy: bytes (read from a file into 16-byte aligned memory, or a
 // blob already in memory), validated view, prepared model and an arena sized by the model, owned
-// together. What every Linux program (replay, latency, ECU firmware), the tests and bench/ do at
-// start, in one place.
+// together. What every Linux program (replay, latency, ECU firmware), the tests and microbench/ do
+// at start, in one place.
 #pragma once
 
 #include <cstddef>

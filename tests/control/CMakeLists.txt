@@ -1,5 +1,5 @@
 # The ECU control loop (runtime/control): unit tests with a fake bus and an injected clock
-# (loop_bench.h), on a blob exported at build time from the shipped lane-keeping checkpoints
+# (loop_fixture.h), on a blob exported at build time from the shipped lane-keeping checkpoints
 # with fixtures/loop_test.dbc.
 if(NOT TARGET flipnet-export OR NOT TARGET flipnet_dbc)
   return()
@@ -28,7 +28,7 @@ add_custom_target(control_test_blobs ALL
 set(FLIPNET_CONTROL_TEST_BLOBS ${control_dir} PARENT_SCOPE)
 
 add_executable(test_control
-  loop_bench.cc
+  loop_fixture.cc
   test_supervisor_transitions.cc
   test_loop_warms_up_then_runs_the_policy.cc
   test_loop_faults_give_the_safe_action.cc

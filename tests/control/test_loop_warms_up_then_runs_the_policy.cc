@@ -5,58 +5,58 @@
 #include <cmath>
 
 #include "runtime/control/status_frame.h"
-#include "tests/control/loop_bench.h"
+#include "tests/control/loop_fixture.h"
 
 namespace flipnet::control::testing {
 
 TEST_CASE("the loop stays in INIT until every input arrived, sending the safe action",
           "[loop][states]") {
-  LoopBench bench;
-  REQUIRE(bench.start().ok());
+  LoopFixture fixture;
+  REQUIRE(fixture.start().ok());
   int64_t t = 10 * kMs;
-  auto frames = bench.cycle(t);
-  CHECK(bench.loop->state() == EcuState::kInit);
+  auto frames = fixture.cycle(t);
+  CHECK(fixture.loop->state() == EcuState::kInit);
   REQUIRE(frames.size() == 2);  // the action, then the status
-  CHECK(bench.steer_in(frames) == 0.0);
+  CHECK(fixture.steer_in(frames) == 0.0);
   StatusReport status;
   REQUIRE(read_status_frame(frames.back(), &status));
   CHECK(frames.back().id == 0x700);
   CHECK(status.state == EcuState::kInit);
   // Only one of the two messages: still INIT.
-  bench.queue_lateral(0.1, t + kMs);
-  bench.cycle(t + 10 * kMs);
-  CHECK(bench.loop->state() == EcuState::kInit);
-  bench.queue_heading(1.0f, t + 11 * kMs);
-  bench.cycle(t + 20 * kMs);
-  CHECK(bench.loop->state() == EcuState::kWarmup);
+  fixture.queue_lateral(0.1, t + kMs);
+  fixture.cycle(t + 10 * kMs);
+  CHECK(fixture.loop->state() == EcuState::kInit);
+  fixture.queue_heading(1.0f, t + 11 * kMs);
+  fixture.cycle(t + 20 * kMs);
+  CHECK(fixture.loop->state() == EcuState::kWarmup);
 }
 
 TEST_CASE("WARMUP lasts until the window holds obs_len observations, then RUN follows the policy",
           "[loop][states]") {
-  LoopBench bench;
-  ReferencePolicy reference(bench);
-  REQUIRE(bench.start().ok());
-  const uint32_t obs_len = bench.opened.model().obs_len;
+  LoopFixture fixture;
+  ReferencePolicy reference(fixture);
+  REQUIRE(fixture.start().ok());
+  const uint32_t obs_len = fixture.opened.model().obs_len;
   REQUIRE(obs_len == 16);
   int64_t t = 0;
   for (uint32_t k = 0; k < obs_len + 40; ++k) {
     t += 10 * kMs;
     const double lateral = 0.5 * std::sin(0.1 * k);
     const double heading = 2.0 * std::cos(0.07 * k);
-    bench.queue_sensors(lateral, heading, t - kMs);
-    const auto frames = bench.cycle(t);
+    fixture.queue_sensors(lateral, heading, t - kMs);
+    const auto frames = fixture.cycle(t);
     const float expected =
         reference.step(static_cast<float>(quantized(lateral, 0.0005)), static_cast<float>(heading));
     INFO("cycle " << k);
     if (k + 1 < obs_len) {
-      CHECK(bench.loop->state() == EcuState::kWarmup);
-      CHECK(bench.steer_in(frames) == 0.0);
+      CHECK(fixture.loop->state() == EcuState::kWarmup);
+      CHECK(fixture.steer_in(frames) == 0.0);
     } else {
-      CHECK(bench.loop->state() == EcuState::kRun);
-      CHECK(bench.steer_in(frames) == Approx(quantized(expected, 0.0001)).margin(1e-9));
+      CHECK(fixture.loop->state() == EcuState::kRun);
+      CHECK(fixture.steer_in(frames) == Approx(quantized(expected, 0.0001)).margin(1e-9));
     }
   }
-  const LoopStatistics& s = bench.loop->statistics();
+  const LoopStatistics& s = fixture.loop->statistics();
   CHECK(s.cycles == obs_len + 40);
   CHECK(s.policy_cycles == 41);
   CHECK(s.safe_cycles == obs_len - 1);
@@ -68,35 +68,35 @@ TEST_CASE("WARMUP lasts until the window holds obs_len observations, then RUN fo
 
 TEST_CASE("a model without a window (MLP) runs from the first complete observation",
           "[loop][states]") {
-  LoopBench bench(BenchModel::kMlp);
-  ReferencePolicy reference(bench);
-  REQUIRE(bench.opened.model().obs_len == 1);
-  REQUIRE(bench.start().ok());
-  bench.queue_sensors(0.2, -1.0, 9 * kMs);
-  const auto frames = bench.cycle(10 * kMs);
-  CHECK(bench.loop->state() == EcuState::kRun);
+  LoopFixture fixture(FixtureModel::kMlp);
+  ReferencePolicy reference(fixture);
+  REQUIRE(fixture.opened.model().obs_len == 1);
+  REQUIRE(fixture.start().ok());
+  fixture.queue_sensors(0.2, -1.0, 9 * kMs);
+  const auto frames = fixture.cycle(10 * kMs);
+  CHECK(fixture.loop->state() == EcuState::kRun);
   const float expected = reference.step(0.2f, -1.0f);
-  CHECK(bench.steer_in(frames) == Approx(quantized(expected, 0.0001)).margin(1e-9));
+  CHECK(fixture.steer_in(frames) == Approx(quantized(expected, 0.0001)).margin(1e-9));
 }
 
 TEST_CASE("the status frame carries state, alive counter and counters every cycle",
           "[loop][status]") {
-  LoopBench bench;
-  REQUIRE(bench.start().ok());
+  LoopFixture fixture;
+  REQUIRE(fixture.start().ok());
   int64_t t = 0;
   for (int k = 0; k < 300; ++k) {
     t += 10 * kMs;
-    if (k < 250) bench.queue_sensors(0.1, 0.2, t - kMs);
-    const auto frames = bench.cycle(t);
+    if (k < 250) fixture.queue_sensors(0.1, 0.2, t - kMs);
+    const auto frames = fixture.cycle(t);
     StatusReport status;
     REQUIRE(read_status_frame(frames.back(), &status));
     INFO("cycle " << k);
     CHECK(status.alive == static_cast<uint8_t>(k));  // wraps at 256
-    CHECK(status.state == bench.loop->state());
-    CHECK(status.stale_cycles == bench.loop->statistics().stale_cycles);
+    CHECK(status.state == fixture.loop->state());
+    CHECK(status.stale_cycles == fixture.loop->statistics().stale_cycles);
   }
-  CHECK(bench.loop->state() == EcuState::kDegraded);
-  CHECK(bench.loop->statistics().stale_cycles > 0);
+  CHECK(fixture.loop->state() == EcuState::kDegraded);
+  CHECK(fixture.loop->statistics().stale_cycles > 0);
 }
 
 }  // namespace flipnet::control::testing

@@ -64,7 +64,7 @@ flipnet_fuzz_seeds(dbc ${fuzz_third_party}/dbc/*.dbc ${PROJECT_SOURCE_DIR}/tests
                    ${PROJECT_SOURCE_DIR}/models/*.dbc)
 flipnet_fuzz_seeds(observation-csv ${PROJECT_SOURCE_DIR}/models/*observations.csv
                    ${PROJECT_SOURCE_DIR}/tests/golden/cases/*observations.csv
-                   ${PROJECT_SOURCE_DIR}/tests/tools/fixtures/*)
+                   ${PROJECT_SOURCE_DIR}/tests/replay/fixtures/*)
 flipnet_fuzz_seeds(can-frame ${fuzz_sources}/seeds/can-frame/*)
 # The unpickler's seeds are the data.pkl streams inside the torch zips (CMake reads zips;
 # a fixture with a bad CRC only warns).

@@ -1,28 +1,23 @@
-# The SocketCAN port (ports/linux/can_*): host unit tests that need no CAN (test_can_port, named
-# can_port.*), and HIL tests on a real kernel CAN stack, each CTest entry one run of
-# scripts/can-bench.sh (User-Mode Linux, or native vcan) with a batch of cases (label hil).
-add_executable(test_can_port
-  host/test_bus_state_decoder.cc
-  host/test_can_id_filters.cc
-  host/test_kernel_frame_conversion.cc
-  host/test_port_errors_name_the_interface.cc
-  host/test_realtime_to_monotonic.cc
-  host/test_candump_line_parsing.cc
-  candump_line.cc
-)
-target_compile_options(test_can_port PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(test_can_port PRIVATE flipnet_port_linux flipnet_catch_main)
-catch_discover_tests(test_can_port TEST_PREFIX "can_port.")
+# The SocketCAN port (ports/linux/can_*) on a real kernel CAN stack: each CTest entry is one run
+# of scripts/can-bench.sh (User-Mode Linux, or native vcan) with a batch of cases (label hil). The
+# port's unit tests, which need no CAN, are tests/ports/linux.
+
+# The helpers' own parsing of candump output, run wherever the tests run.
+add_executable(test_hil_helpers test_candump_line_parsing.cc candump_line.cc)
+target_include_directories(test_hil_helpers PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(test_hil_helpers PRIVATE ${FLIPNET_WARNINGS})
+target_link_libraries(test_hil_helpers PRIVATE flipnet_catch_main)
+catch_discover_tests(test_hil_helpers TEST_PREFIX "hil_helpers.")
 
 # ASan reserves its shadow memory at fixed addresses up to 0x10007fff8000; a UML guest's address
 # space ends near 0x7fc0000000, so sanitized binaries abort there. The HIL tests run in the plain
-# build only; the host tests above run in both.
+# build only; the helpers' tests above run in both.
 if(FLIPNET_SANITIZE)
   message(STATUS "tests/hil: HIL tests left out of the sanitizer build (ASan cannot run in UML)")
   return()
 endif()
 # The bench boots the build machine's UML kernel with the host's can-utils and python-can: a
-# cross build runs the host tests above on the target, the HIL tests run in the host build.
+# cross build runs the helpers' tests above on the target, the HIL tests run in the host build.
 if(CMAKE_CROSSCOMPILING)
   return()
 endif()
@@ -53,12 +48,12 @@ add_test(NAME hil.can_port_frames_against_can_utils_and_python_can
   COMMAND ${can_bench} --timeout 280 -- ${hil_binary} [frames])
 add_test(NAME hil.can_port_faults_drops_link_events_and_error_frames
   COMMAND ${can_bench} --timeout 280 -- ${hil_binary} [faults])
-add_test(NAME hil.bench_carries_exit_status_output_and_mtus
+add_test(NAME hil.can_bench_carries_exit_status_output_and_mtus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_self_test.sh ${can_bench})
 set_tests_properties(
   hil.can_port_frames_against_can_utils_and_python_can
   hil.can_port_faults_drops_link_events_and_error_frames
-  hil.bench_carries_exit_status_output_and_mtus
+  hil.can_bench_carries_exit_status_output_and_mtus
   PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The CAN binding compiled into a blob, end to end over the kernel stack: make_test_checkpoint's

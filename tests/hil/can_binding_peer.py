@@ -18,6 +18,7 @@ import time
 import can
 
 from e2e_frames import e2e_p05_protect, put_intel, put_motorola, raw_of, self_check
+from python_can_peer import log_line
 
 BRAKE_ID, BRAKE_DATA_ID = 0x100, 0x1234
 CHASSIS_ID = 0x18FEF1E5
@@ -44,15 +45,6 @@ def chassis_frame(yaw_rate, speed):
     put_motorola(payload, 7, 16, yaw_raw)
     put_intel(payload, 84, 12, speed_raw)
     return payload, yaw_raw * 0.01, speed_raw * 0.05 + 2
-
-
-def log_line(iface, msg):
-    ident = "%08X" % msg.arbitration_id if msg.is_extended_id else "%03X" % msg.arbitration_id
-    data = msg.data.hex().upper()
-    if msg.is_fd:
-        flags = (1 if msg.bitrate_switch else 0) | (2 if msg.error_state_indicator else 0)
-        return "(%.6f) %s %s##%X%s" % (msg.timestamp, iface, ident, flags, data)
-    return "(%.6f) %s %s#%s" % (msg.timestamp, iface, ident, data)
 
 
 def main(argv):

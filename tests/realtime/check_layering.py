@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The layering of docs/architecture.md, on the sources: every #include from one source folder
-into another (runtime/, ports/, tools/, bench/, tests/) is an edge of the doc's table, every
+into another (runtime/, ports/, tools/, microbench/, tests/) is an edge of the doc's table, every
 source folder has a row, every edge of the table is used, and the table has no cycle. A row may
 name one file instead of a folder: that file then follows its own row, not its folder's. The
 table between the doc's `layering:begin` and `layering:end` marks is the one place the edges are
@@ -14,7 +14,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cxx_text  # noqa: E402
 
-TOPS = ("runtime", "ports", "tools", "bench", "tests")
+TOPS = ("runtime", "ports", "tools", "microbench", "tests")
 INCLUDE = re.compile(r'^\s*#\s*include\s*(.*)$')
 BEGIN, END = "<!-- layering:begin -->", "<!-- layering:end -->"
 # A row: | `folder` | `a`, `b` | why |  ("—" where a folder includes no other).

@@ -57,7 +57,7 @@ file(WRITE "${WORK_DIR}/kept.json" "precious\n")
 execute_process(COMMAND "${SIM}" ${lqr} --plant double-integrator --json "${WORK_DIR}/kept.json"
   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
 file(READ "${WORK_DIR}/kept.json" kept)
-if(rc EQUAL 0 OR NOT err MATCHES "kept.json already exists; pass --force to overwrite it"
+if(rc EQUAL 0 OR NOT err MATCHES "kept.json: exists; pass --force to replace it"
    OR NOT kept STREQUAL "precious\n")
   message(FATAL_ERROR "existing output: rc ${rc}, '${err}', now '${kept}'")
 endif()

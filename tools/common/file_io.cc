@@ -77,4 +77,24 @@ void write_file_atomically(const std::string& path, const std::vector<uint8_t>& 
   write_bytes(path, bytes.data(), bytes.size(), force);
 }
 
+void check_outputs_free(std::initializer_list<OutputFlag> outputs, bool force,
+                        bool devices_allowed) {
+  for (auto output = outputs.begin(); output != outputs.end(); ++output) {
+    if (output->path.empty()) continue;
+    for (auto earlier = outputs.begin(); earlier != output; ++earlier) {
+      if (earlier->path == output->path)
+        throw ToolError(std::string(earlier->flag) + " and " + output->flag +
+                        " name the same file " + output->path);
+    }
+    struct stat st {};
+    if (::stat(output->path.c_str(), &st) != 0) continue;
+    const std::string named = std::string(output->flag) + " " + output->path;
+    if (!S_ISREG(st.st_mode)) {
+      if (devices_allowed) continue;
+      throw ToolError(named + ": not a regular file");
+    }
+    if (!force) throw ToolError(named + ": exists; pass --force to replace it");
+  }
+}
+
 }  // namespace flipnet::tools

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -13,5 +14,19 @@ namespace flipnet::tools {
 // exists, so even a file created meanwhile is never overwritten). Throws ToolError.
 void write_file_atomically(const std::string& path, const std::string& bytes, bool force);
 void write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes, bool force);
+
+// An output a tool writes when its run ends: `flag` names it in errors ("--json"), an empty
+// `path` means not asked for.
+struct OutputFlag {
+  const char* flag;
+  const std::string& path;
+};
+
+// Checked before any work, so that a run of hours never ends in a refusal: two flags naming one
+// file, an existing file without `force`, and (unless `devices_allowed`, for a writer that
+// writes a device or pipe in place) an existing path that is not a regular file are refused,
+// naming the flag. Throws ToolError. The writer checks again when it writes.
+void check_outputs_free(std::initializer_list<OutputFlag> outputs, bool force,
+                        bool devices_allowed = false);
 
 }  // namespace flipnet::tools

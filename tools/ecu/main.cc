@@ -4,7 +4,6 @@
 // the result (docs/ecu.md). Everything that can fail is checked before the first cycle; the loop
 // itself (runtime/control, ports/linux/loop_driver) allocates, locks and logs nothing.
 // Errors: "flipnet-ecu: error: ..." and exit status 1.
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -83,9 +82,7 @@ int run(const ecu::EcuArguments& arguments) {
   const ecu::EcuPlan plan = ecu::plan_ecu(arguments);
   const ecu::EcuArguments& a = plan.arguments;
   // Checked now, not after a run of hours; write_file_atomically checks again at the end.
-  if (!a.stats_json.empty() && !a.force && access(a.stats_json.c_str(), F_OK) == 0) {
-    throw ToolError("--stats-json " + a.stats_json + ": exists; pass --force to replace it");
-  }
+  flipnet::tools::check_outputs_free({{"--stats-json", a.stats_json}}, a.force);
   if (!lp::install_stop_signal_handlers())
     throw ToolError("cannot install SIGINT/SIGTERM handlers");
 

@@ -1,7 +1,5 @@
 #include "tools/latency/latency_options.h"
 
-#include <sys/stat.h>
-
 #include <cmath>
 
 #include "tools/common/number_text.h"
@@ -12,15 +10,6 @@ namespace {
 
 void needs_can(bool given, const LatencyArguments& a, const char* flag) {
   if (given && a.can.empty()) throw ToolError(std::string(flag) + " needs --can IFACE");
-}
-
-void check_output(const std::string& path, const char* flag, bool force) {
-  struct stat st {};
-  if (path.empty() || ::stat(path.c_str(), &st) != 0) return;
-  if (!force)
-    throw ToolError(std::string(flag) + " " + path + ": exists; pass --force to replace it");
-  if (!S_ISREG(st.st_mode))
-    throw ToolError(std::string(flag) + " " + path + ": not a regular file");
 }
 
 }  // namespace
@@ -60,22 +49,7 @@ LatencyPlan plan_latency(const LatencyArguments& a) {
                     ": with --can must be 100 to 10000000 us");
   plan.peer_timeout_ns = (a.peer_timeout_ms != 0 ? a.peer_timeout_ms : 100) * 1000000;
   plan.connect_timeout_ns = (a.connect_timeout_ms != 0 ? a.connect_timeout_ms : 10000) * 1000000;
-  const std::string* outputs[] = {&a.json, &a.csv, &a.svg};
-  const char* flags[] = {"--json", "--csv", "--svg"};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = i + 1; j < 3; ++j) {
-      if (!outputs[i]->empty() && *outputs[i] == *outputs[j])
-        throw ToolError(std::string(flags[i]) + " and " + flags[j] + " name the same file");
-    }
-  }
   return plan;
-}
-
-void check_outputs(const LatencyPlan& plan) {
-  const LatencyArguments& a = plan.arguments;
-  check_output(a.json, "--json", a.force);
-  check_output(a.csv, "--csv", a.force);
-  check_output(a.svg, "--svg", a.force);
 }
 
 }  // namespace flipnet::tools::latency

@@ -43,7 +43,4 @@ constexpr int64_t kMaxSteps = 20000000;  // 160 MB of samples and as much for th
 
 LatencyPlan plan_latency(const LatencyArguments& arguments);
 
-// Refuses an existing --json/--csv/--svg file (unless --force) now, not after the run.
-void check_outputs(const LatencyPlan& plan);
-
 }  // namespace flipnet::tools::latency

@@ -62,7 +62,8 @@ void write_outputs(const latency::LatencyReport& report) {
 int run(const latency::LatencyArguments& arguments) {
   latency::LatencyPlan plan = latency::plan_latency(arguments);
   const latency::LatencyArguments& a = plan.arguments;
-  latency::check_outputs(plan);
+  flipnet::tools::check_outputs_free({{"--json", a.json}, {"--csv", a.csv}, {"--svg", a.svg}},
+                                     a.force);
 
   lp::LoadedPolicy loaded;
   char error[512];

@@ -13,6 +13,7 @@
 
 #include "ports/linux/loaded_policy.h"
 #include "ports/linux/monotonic_clock.h"
+#include "tools/common/file_io.h"
 #include "tools/common/observation_csv.h"
 #include "tools/common/observation_csv_flags.h"
 #include "tools/common/tool_error.h"
@@ -64,11 +65,11 @@ int run(const Options& options) {
   std::ofstream output_file;
   std::string temporary;
   if (options.output != "-") {
+    flipnet::tools::check_outputs_free({{"--output", options.output}}, options.force,
+                                       /*devices_allowed=*/true);
     const auto kind = std::filesystem::status(options.output).type();
-    const bool exists = kind != std::filesystem::file_type::not_found;
-    const bool regular = !exists || kind == std::filesystem::file_type::regular;
-    if (exists && regular && !options.force)
-      throw ToolError(options.output + ": exists; pass --force to overwrite it");
+    const bool regular = kind == std::filesystem::file_type::not_found ||
+                         kind == std::filesystem::file_type::regular;
     temporary = regular ? options.output + ".partial" : "";
     const std::string& target = regular ? temporary : options.output;
     output_file.open(target, std::ios::trunc);

@@ -16,7 +16,7 @@ add_library(flipnet_sim STATIC
 target_include_directories(flipnet_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_sim PRIVATE ${FLIPNET_WARNINGS})
 target_link_libraries(flipnet_sim PUBLIC flipnet_port_linux flipnet_svg_plot Eigen3::Eigen
-  PRIVATE flipnet_number_text nlohmann_json::nlohmann_json)
+  PRIVATE flipnet_number_text flipnet_tool_files nlohmann_json::nlohmann_json)
 
 add_executable(flipnet-sim main.cc)
 target_compile_options(flipnet-sim PRIVATE ${FLIPNET_WARNINGS})

@@ -1,8 +1,8 @@
 #include "tools/sim/sim_plan.h"
 
-#include <filesystem>
 #include <limits>
 
+#include "tools/common/file_io.h"
 #include "tools/common/number_text.h"
 #include "tools/common/tool_error.h"
 #include "tools/sim/plant.h"
@@ -39,24 +39,24 @@ std::vector<NoiseSpec> noise_levels(const SimArguments& a) {
   return levels;
 }
 
-void check_outputs(const SimPlan& plan) {
-  const std::pair<const char*, const std::string*> outputs[] = {
-      {"--csv", &plan.csv}, {"--svg", &plan.svg}, {"--json", &plan.json}};
-  for (size_t i = 0; i < 3; ++i) {
-    const std::string& path = *outputs[i].second;
-    if (path.empty()) continue;
-    for (size_t j = 0; j < i; ++j) {
-      if (path == *outputs[j].second)
-        throw ToolError(std::string(outputs[i].first) + " and " + outputs[j].first +
-                        " name the same file " + path);
-    }
-    std::error_code error;
-    if (!plan.force && std::filesystem::exists(path, error))
-      throw ToolError("output " + path + " already exists; pass --force to overwrite it");
+}  // namespace
+
+void parse_run_flags(const RunFlags& flags, const Plant& plant, const std::string& plant_name,
+                     ExperimentSetup& setup) {
+  setup.steps = flags.steps.empty()
+                    ? plant.info().default_steps
+                    : static_cast<size_t>(parse_count(flags.steps, "--steps", 2, kMaxSteps));
+  setup.runs = parse_count(flags.runs, "--runs", 1, kMaxRuns);
+  setup.first_seed =
+      parse_count(flags.seed, "--seed", 0, std::numeric_limits<uint64_t>::max() - setup.runs + 1);
+  if (!flags.initial_state.empty()) {
+    const std::vector<double> state = parse_number_list(flags.initial_state, "--initial-state");
+    if (state.size() != plant.state_dim())
+      throw ToolError("--initial-state: " + std::to_string(state.size()) + " values given, plant " +
+                      plant_name + " has " + std::to_string(plant.state_dim()) + " states");
+    setup.initial_state = state;
   }
 }
-
-}  // namespace
 
 SimPlan plan_simulation(const SimArguments& a) {
   SimPlan plan;
@@ -72,26 +72,14 @@ SimPlan plan_simulation(const SimArguments& a) {
   ExperimentSetup& setup = plan.setup;
   setup.levels = noise_levels(a);
   plan.sweep = !a.sweep.empty();
-  setup.steps = a.steps.empty()
-                    ? plant->info().default_steps
-                    : static_cast<size_t>(parse_count(a.steps, "--steps", 2, kMaxSteps));
-  setup.runs = parse_count(a.runs, "--runs", 1, kMaxRuns);
-  setup.first_seed =
-      parse_count(a.seed, "--seed", 0, std::numeric_limits<uint64_t>::max() - setup.runs + 1);
-  if (!a.initial_state.empty()) {
-    const std::vector<double> state = parse_number_list(a.initial_state, "--initial-state");
-    if (state.size() != plant->state_dim())
-      throw ToolError("--initial-state: " + std::to_string(state.size()) + " values given, plant " +
-                      a.plant + " has " + std::to_string(plant->state_dim()) + " states");
-    setup.initial_state = state;
-  }
+  parse_run_flags({a.steps, a.runs, a.seed, a.initial_state}, *plant, a.plant, setup);
 
   plan.csv = a.csv;
   plan.svg = a.svg;
   plan.json = a.json;
   plan.force = a.force;
   plan.quiet = a.quiet;
-  check_outputs(plan);
+  check_outputs_free({{"--json", plan.json}, {"--csv", plan.csv}, {"--svg", plan.svg}}, plan.force);
   return plan;
 }
 

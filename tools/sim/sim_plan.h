@@ -34,4 +34,18 @@ struct SimPlan {
 // Throws ToolError naming the flag and the value.
 SimPlan plan_simulation(const SimArguments& arguments);
 
+// The run flags flipnet-sim and flipnet-plant share, as given: --steps (empty: the plant's
+// default), --runs, --seed (of run 1) and --initial-state (empty: drawn from each run's seed).
+struct RunFlags {
+  const std::string& steps;
+  const std::string& runs;
+  const std::string& seed;
+  const std::string& initial_state;
+};
+
+// Sets `setup`'s steps, runs, first seed and initial state for `plant` (`plant_name` in errors).
+// Throws ToolError naming the flag and the value.
+void parse_run_flags(const RunFlags& flags, const Plant& plant, const std::string& plant_name,
+                     ExperimentSetup& setup);
+
 }  // namespace flipnet::tools::sim
