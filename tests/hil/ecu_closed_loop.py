@@ -20,7 +20,7 @@ import os
 import subprocess
 import sys
 
-from ecu_hil import EVENTUALLY_S, TIMING_FAULTS, Ecu, check, failures
+from ecu_peer import EVENTUALLY_S, TIMING_FAULTS, Ecu, check, failures
 
 SENSORS = {"lane-keeping": "LK_Sensors", "double-integrator": "DI_Sensors"}
 # The state the run must end near: |e_y| (m) for lane keeping, |p| (m) for the double integrator,

@@ -39,7 +39,7 @@ import threading
 import time
 
 from e2e_frames import e2e_p05_crc_ok
-from ecu_hil import EVENTUALLY_S, TIMING_FAULTS, check, failures, p05_rejections
+from ecu_peer import EVENTUALLY_S, TIMING_FAULTS, check, failures, p05_rejections
 from ecu_closed_loop import binding_args
 
 # Per task: the sensor message (the trigger), its id and E2E max delta, the status id, dt.
