@@ -1,4 +1,6 @@
-cmake_minimum_required(VERSION 3.18)
+# 3.21 for PROJECT_IS_TOP_LEVEL, 3.23 for the header file sets the package installs
+# (cmake/package.cmake); the presets (CMakePresets.json) need 3.25 (docs/consuming.md).
+cmake_minimum_required(VERSION 3.23...3.25)
 project(flipnet-rt VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -71,6 +73,7 @@ if(FLIPNET_NATIVE)
   add_compile_definitions(FLIPNET_NATIVE_BUILD)
 endif()
 
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(cmake/kissfft.cmake)
 

@@ -16,9 +16,9 @@ add_custom_command(OUTPUT ${FLIPNET_SIZE_REPORT}
   COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DOUTPUT=${FLIPNET_SIZE_REPORT}
     -DTARGET_NAME=${CMAKE_SYSTEM_PROCESSOR} -DCOMPILER=${CMAKE_CXX_COMPILER}
     -DSTATIC_FIRMWARE=${FLIPNET_STATIC_FIRMWARE}
-    "-DFILES=$<TARGET_FILE:flipnet_runtime>|$<TARGET_FILE:flipnet_control>|$<TARGET_FILE:flipnet_port_linux>|$<TARGET_FILE:flipnet-ecu>"
+    "-DFILES=$<TARGET_FILE:flipnet_runtime>|$<TARGET_FILE:flipnet_can>|$<TARGET_FILE:flipnet_control>|$<TARGET_FILE:flipnet_port_linux>|$<TARGET_FILE:flipnet-ecu>"
     -P ${PROJECT_SOURCE_DIR}/cmake/write_size_report.cmake
-  DEPENDS flipnet_runtime flipnet_control flipnet_port_linux flipnet-ecu
+  DEPENDS flipnet_runtime flipnet_can flipnet_control flipnet_port_linux flipnet-ecu
     ${PROJECT_SOURCE_DIR}/cmake/write_size_report.cmake
   COMMENT "size report: ${FLIPNET_SIZE_REPORT}"
   VERBATIM)

@@ -22,8 +22,9 @@ add_executable(flipnet_benchmarks
 )
 target_compile_options(flipnet_benchmarks PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(flipnet_benchmarks PRIVATE FLIPNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# KISS FFT directly: the full-recompute reference filter (full_recompute_filter.h) runs it itself.
 target_link_libraries(flipnet_benchmarks PRIVATE flipnet_export flipnet_aligned_bytes flipnet_port_linux
-                      benchmark::benchmark)
+                      kissfft::kissfft-float benchmark::benchmark)
 
 if(FLIPNET_BUILD_TESTS)
   # Every benchmark family still builds its model, passes its check against the reference and

@@ -11,6 +11,6 @@ add_executable(test_can
 )
 target_compile_options(test_can PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_can PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_can PRIVATE flipnet_runtime flipnet_allocation_counter flipnet_catch_main)
+target_link_libraries(test_can PRIVATE flipnet::can flipnet_allocation_counter flipnet_catch_main)
 # "can." prefixes every test so `ctest -R can` selects exactly these.
 catch_discover_tests(test_can TEST_PREFIX "can.")

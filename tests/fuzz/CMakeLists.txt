@@ -133,10 +133,10 @@ endfunction()
 if(FLIPNET_FUZZ)
   add_custom_target(fuzz)
 endif()
-flipnet_fuzz_target(blob SOURCES blob_fuzzer.cc LIBRARIES flipnet_runtime)
+flipnet_fuzz_target(blob SOURCES blob_fuzzer.cc LIBRARIES flipnet::can)
 flipnet_fuzz_target(blob-structured SOURCES blob_fuzzer.cc blob_structure_mutator.cc
-                    LIBRARIES flipnet_runtime)
-flipnet_fuzz_target(can-frame SOURCES can_frame_fuzzer.cc LIBRARIES flipnet_runtime
+                    LIBRARIES flipnet::can)
+flipnet_fuzz_target(can-frame SOURCES can_frame_fuzzer.cc LIBRARIES flipnet::can
   DEFINITIONS FLIPNET_FUZZ_BINDING_BLOB="${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet.flip")
 flipnet_fuzz_target(torch-zip SOURCES torch_zip_fuzzer.cc LIBRARIES flipnet_checkpoint)
 flipnet_fuzz_target(unpickler SOURCES unpickler_fuzzer.cc LIBRARIES flipnet_checkpoint)

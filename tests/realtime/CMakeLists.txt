@@ -10,7 +10,7 @@ if(NOT CMAKE_OBJDUMP)
   find_program(CMAKE_OBJDUMP objdump)
 endif()
 set(rt_python /usr/bin/python3)
-set(rt_libraries $<TARGET_FILE:flipnet_runtime> $<TARGET_FILE:flipnet_control>)
+set(rt_libraries $<TARGET_FILE:flipnet_runtime> $<TARGET_FILE:flipnet_can> $<TARGET_FILE:flipnet_control>)
 set(rt_symbol_flags --nm ${CMAKE_NM} --objdump ${CMAKE_OBJDUMP})
 if(FLIPNET_SANITIZE)
   list(APPEND rt_symbol_flags --sanitized)  # the objects call __asan_* and __ubsan_* too

@@ -9,6 +9,7 @@ add_executable(test_runtime
 )
 target_compile_options(test_runtime PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
-target_link_libraries(test_runtime PRIVATE flipnet_runtime flipnet_port_linux flipnet_allocation_counter
-  flipnet_catch_main)
+# KISS FFT directly: test_real_fft.cc compares the runtime's FFT with KISS FFT's own.
+target_link_libraries(test_runtime PRIVATE flipnet::runtime flipnet::port_linux kissfft::kissfft-float
+  flipnet_allocation_counter flipnet_catch_main)
 catch_discover_tests(test_runtime)

@@ -8,4 +8,4 @@ add_library(flipnet_can_binding STATIC
 )
 target_include_directories(flipnet_can_binding PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_can_binding PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_can_binding PUBLIC flipnet_dbc flipnet_runtime)
+target_link_libraries(flipnet_can_binding PUBLIC flipnet_dbc flipnet::can)

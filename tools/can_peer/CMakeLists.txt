@@ -4,4 +4,4 @@
 add_library(flipnet_can_peer STATIC sensor_frames.cc)
 target_include_directories(flipnet_can_peer PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_can_peer PRIVATE ${FLIPNET_WARNINGS})
-target_link_libraries(flipnet_can_peer PUBLIC flipnet_runtime)
+target_link_libraries(flipnet_can_peer PUBLIC flipnet::can)

@@ -37,7 +37,7 @@ target_include_directories(flipnet_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../
 target_compile_options(flipnet_export PRIVATE ${FLIPNET_WARNINGS})
 # PUBLIC: what its headers include (checkpoint tensors, DBC model, binding flags, blob format).
 target_link_libraries(flipnet_export
-  PUBLIC flipnet_checkpoint flipnet_dbc flipnet_can_binding flipnet_runtime
+  PUBLIC flipnet_checkpoint flipnet_dbc flipnet_can_binding flipnet::can
   PRIVATE flipnet_tool_files flipnet_number_text flipnet_aligned_bytes nlohmann_json::nlohmann_json
     CLI11::CLI11)
 
