@@ -6,21 +6,25 @@ project(flipnet-rt VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Only a build of this project alone picks its build type; inside another it keeps the parent's.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(FLIPNET_BUILD_TOOLS "Build the programs: flipnet-ecu, flipnet-replay, flipnet-latency (and the host tools)" ON)
+# Built alone, the project builds its programs and tests; added to another (add_subdirectory), only
+# its libraries unless asked (docs/consuming.md).
+option(FLIPNET_BUILD_TOOLS "Build the programs: flipnet-ecu, flipnet-replay, flipnet-latency (and the host tools)"
+       ${PROJECT_IS_TOP_LEVEL})
 # The host tools (flipnet-export, flipnet-dbc, flipnet-sim, flipnet-plant) run on the build
 # machine only; a cross build (toolchains/, docs/targets.md) makes the target's programs.
-if(CMAKE_CROSSCOMPILING)
+if(CMAKE_CROSSCOMPILING OR NOT PROJECT_IS_TOP_LEVEL)
   set(host_tools_default OFF)
 else()
   set(host_tools_default ON)
 endif()
 option(FLIPNET_BUILD_HOST_TOOLS "Build the host tools: flipnet-export, flipnet-dbc, flipnet-sim, flipnet-plant"
        ${host_tools_default})
-option(FLIPNET_BUILD_TESTS "Build the tests" ON)
+option(FLIPNET_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(FLIPNET_STATIC_FIRMWARE
        "Link flipnet-ecu, flipnet-replay and flipnet-latency with no shared library but the C library (docs/targets.md)"
        OFF)
@@ -30,8 +34,12 @@ option(FLIPNET_FUZZ "Build the libFuzzer targets fuzz-<target> (clang only)" OFF
 set(FLIPNET_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under ctest in the fuzz build")
 option(FLIPNET_WERROR "Treat warnings as errors" OFF)
 # The microbenchmarks (microbench/) are on by default when Google Benchmark (libbenchmark-dev) is there.
-find_package(benchmark QUIET)
-option(FLIPNET_BUILD_MICROBENCH "Build the Google Benchmark microbenchmarks (microbench/)" ${benchmark_FOUND})
+set(microbench_default OFF)
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(benchmark QUIET)
+  set(microbench_default ${benchmark_FOUND})
+endif()
+option(FLIPNET_BUILD_MICROBENCH "Build the Google Benchmark microbenchmarks (microbench/)" ${microbench_default})
 option(FLIPNET_KERNEL_DISPATCH
        "x86-64: also build AVX2 and AVX-512 kernels and pick the widest the CPU runs, at start" ON)
 option(FLIPNET_NATIVE "Build for this machine's CPU (FLIPNET_NATIVE_FLAGS) instead of the portable target" OFF)
@@ -104,6 +112,6 @@ endif()
 if(FLIPNET_BUILD_MICROBENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(microbench)
-elseif(NOT benchmark_FOUND)
+elseif(PROJECT_IS_TOP_LEVEL AND NOT benchmark_FOUND)
   message(STATUS "flipnet-rt: Google Benchmark (libbenchmark-dev) not found: microbench/ is not built")
 endif()

@@ -20,7 +20,7 @@ if(FLIPNET_HOST_EXPORT)
   return()
 endif()
 include(ExternalProject)
-set(host_dir ${CMAKE_BINARY_DIR}/host-tools)
+set(host_dir ${PROJECT_BINARY_DIR}/host-tools)
 set(host_export ${host_dir}/tools/export/flipnet-export)
 # No toolchain file is passed on: this inner build is a native one.
 ExternalProject_Add(flipnet_host_exporter

@@ -11,7 +11,7 @@ if(NOT CMAKE_SIZE)
   message(STATUS "flipnet-rt: no binutils size: no size report")
   return()
 endif()
-set(FLIPNET_SIZE_REPORT ${CMAKE_BINARY_DIR}/size-report.md)
+set(FLIPNET_SIZE_REPORT ${PROJECT_BINARY_DIR}/size-report.md)
 add_custom_command(OUTPUT ${FLIPNET_SIZE_REPORT}
   COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DOUTPUT=${FLIPNET_SIZE_REPORT}
     -DTARGET_NAME=${CMAKE_SYSTEM_PROCESSOR} -DCOMPILER=${CMAKE_CXX_COMPILER}

@@ -17,7 +17,7 @@ endif()
 string(JOIN " " FLIPNET_ON_TARGET_SHELL ${FLIPNET_ON_TARGET})
 # For scripts that run this build's programs by hand (scripts/compare-targets.py): one line, the
 # emulator's command (empty in a native build).
-file(WRITE ${CMAKE_BINARY_DIR}/target-emulator.txt "${FLIPNET_ON_TARGET_SHELL}\n")
+file(WRITE ${PROJECT_BINARY_DIR}/target-emulator.txt "${FLIPNET_ON_TARGET_SHELL}\n")
 
 function(flipnet_target_command var target)
   string(JOIN "|" joined ${FLIPNET_ON_TARGET} "$<TARGET_FILE:${target}>")
