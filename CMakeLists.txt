@@ -25,6 +25,8 @@ endif()
 option(FLIPNET_BUILD_HOST_TOOLS "Build the host tools: flipnet-export, flipnet-dbc, flipnet-sim, flipnet-plant"
        ${host_tools_default})
 option(FLIPNET_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(FLIPNET_INSTALL "Install the libraries as the CMake package flipnet (cmake/package.cmake)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(FLIPNET_STATIC_FIRMWARE
        "Link flipnet-ecu, flipnet-replay and flipnet-latency with no shared library but the C library (docs/targets.md)"
        OFF)
@@ -87,6 +89,9 @@ include(cmake/kissfft.cmake)
 
 add_subdirectory(runtime)
 add_subdirectory(ports)
+if(FLIPNET_INSTALL)
+  include(cmake/package.cmake)
+endif()
 if(FLIPNET_BUILD_TOOLS)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
