@@ -31,10 +31,11 @@ endif()
 # and model cases (blobs from the host's flipnet-export, actions from the target's
 # flipnet-replay). The host tools' own tests, and the HIL bench, run in the host build.
 if(CMAKE_CROSSCOMPILING)
-  set(test_dirs runtime golden replay models can ports/linux hil control ecu latency targets realtime)
+  set(test_dirs runtime golden replay models can ports/linux hil control ecu latency targets realtime
+      package)
 else()
   set(test_dirs runtime checkpoint export golden replay models sim dbc can ports/linux hil plant control ecu latency
-      targets realtime fuzz repository)
+      targets realtime fuzz repository package)
 endif()
 foreach(dir ${test_dirs})
   add_subdirectory(${dir})
