@@ -35,7 +35,7 @@ TEST_CASE("reader: safetensors") {
   testing::check_matches_expected("good.safetensors", source.tensors);
 }
 
-TEST_CASE("reader: GOPS run folder; the hash is the .pkl's") {
+TEST_CASE("reader: GOPS run folder, the hash is the .pkl's") {
   const CheckpointSource source = read_checkpoint(testing::fixture("gops_run_multi"));
   CHECK(source.format == "gops-run");
   REQUIRE(source.gops.has_value());

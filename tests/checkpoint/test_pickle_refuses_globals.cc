@@ -73,7 +73,7 @@ TEST_CASE("pickle: whitelisted callables cannot be misused") {
                     Contains("argument 1 is a None, not a storage"));
 }
 
-TEST_CASE("pickle: module classes stay names; they are never called") {
+TEST_CASE("pickle: module classes stay names, they are never called") {
   // NEWOBJ of a class with no arguments, then BUILD with its __dict__: an inert object.
   const PickleTree tree =
       run("\x80\x02"

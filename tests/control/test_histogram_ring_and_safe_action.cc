@@ -25,7 +25,7 @@ TEST_CASE("histogram quantiles are upper bin edges, never below the true quantil
   CHECK(h.stddev_ns() == Approx(288819.0).epsilon(1e-4));  // sqrt((n^2-1)/12) * 1000, n = 1000
 }
 
-TEST_CASE("samples beyond the histogram count as overflow; tail quantiles read the max",
+TEST_CASE("samples beyond the histogram count as overflow, tail quantiles read the max",
           "[histogram]") {
   static LatencyHistogram h;
   h.init(1000);  // 10 ms of 1 us bins

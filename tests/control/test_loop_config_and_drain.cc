@@ -37,7 +37,7 @@ TEST_CASE("init refuses a configuration the model or binding cannot honour", "[l
   }
 }
 
-TEST_CASE("a drain reads at most max_drain_frames; the rest waits for the next cycle",
+TEST_CASE("a drain reads at most max_drain_frames, the rest waits for the next cycle",
           "[loop][drain]") {
   LoopFixture fixture;
   LoopConfig c = fixture.default_config();
@@ -51,7 +51,7 @@ TEST_CASE("a drain reads at most max_drain_frames; the rest waits for the next c
   CHECK(fixture.loop->slots().values()[1] == 29.0f);  // the newest value wins
 }
 
-TEST_CASE("the trigger is the arrival of its message only; other ids are counted, not used",
+TEST_CASE("the trigger is the arrival of its message only, other ids are counted, not used",
           "[loop][drain]") {
   LoopFixture fixture;
   LoopConfig c = fixture.default_config();

@@ -87,7 +87,7 @@ TEST_CASE("one stale message among fresh ones is a fault too", "[loop][faults]")
   CHECK(fixture.loop->state() == EcuState::kDegraded);
 }
 
-TEST_CASE("corrupted E2E frames are ignored and counted; a streak of them is a fault",
+TEST_CASE("corrupted E2E frames are ignored and counted, a streak of them is a fault",
           "[loop][faults][e2e]") {
   LoopFixture fixture;
   REQUIRE(fixture.start().ok());
@@ -137,7 +137,7 @@ TEST_CASE("an input outside its signal's range, or not finite, is invalid", "[lo
   CHECK(fixture.loop->statistics().invalid_input_cycles == 2);
 }
 
-TEST_CASE("bus-off and a link down are faults; RUN after recover_cycles good cycles",
+TEST_CASE("bus-off and a link down are faults, RUN after recover_cycles good cycles",
           "[loop][faults]") {
   LoopFixture fixture;
   REQUIRE(fixture.start().ok());
@@ -163,7 +163,7 @@ TEST_CASE("bus-off and a link down are faults; RUN after recover_cycles good cyc
   CHECK(fixture.loop->statistics().policy_resets == 0);
 }
 
-TEST_CASE("hold repeats the last policy action; zero before there is one", "[loop][safe]") {
+TEST_CASE("hold repeats the last policy action, zero before there is one", "[loop][safe]") {
   LoopFixture fixture;
   LoopConfig config = fixture.default_config();
   config.safe_action.kind = SafeActionKind::kHold;

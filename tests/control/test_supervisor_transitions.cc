@@ -34,7 +34,7 @@ TEST_CASE("INIT with inputs received but a fault goes DEGRADED", "[supervisor]")
   CHECK(feed(s, kFaultE2e, true, false).state == EcuState::kDegraded);
 }
 
-TEST_CASE("WARMUP -> RUN when the window is full; the action goes out only in RUN",
+TEST_CASE("WARMUP -> RUN when the window is full, the action goes out only in RUN",
           "[supervisor]") {
   Supervisor s;
   s.init({4, 3});

@@ -46,7 +46,7 @@ TEST_CASE("a run needs two steps to have a fluctuation", "[metrics]") {
   CHECK_THROWS_AS(sim::measure_run(one), flipnet::tools::ToolError);
 }
 
-TEST_CASE("across runs: mean and sample standard deviation; ratios of the means", "[metrics]") {
+TEST_CASE("across runs: mean and sample standard deviation, ratios of the means", "[metrics]") {
   const sim::ControllerStatistics model =
       sim::statistics_of({metrics(1.0, 0.5), metrics(3.0, 0.5)});
   CHECK(model.cost.mean == 2.0);
