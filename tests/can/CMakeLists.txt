@@ -12,5 +12,6 @@ add_executable(test_can
 target_compile_options(test_can PRIVATE ${FLIPNET_WARNINGS})
 target_compile_definitions(test_can PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 target_link_libraries(test_can PRIVATE flipnet::can flipnet_allocation_counter flipnet_catch_main)
-# "can." prefixes every test so `ctest -R can` selects exactly these.
-catch_discover_tests(test_can TEST_PREFIX "can.")
+# "can." prefixes every test so `ctest -R can` selects exactly these; label "runtime" as the
+# runtime's own tests, which the memcheck preset runs under valgrind.
+catch_discover_tests(test_can TEST_PREFIX "can." PROPERTIES LABELS runtime)

@@ -47,4 +47,5 @@ target_compile_definitions(test_control PRIVATE ${FLIPNET_TEST_DEFINITIONS}
 find_package(Threads REQUIRED)
 target_link_libraries(test_control PRIVATE flipnet_control flipnet_dbc flipnet_aligned_bytes
   flipnet_port_linux flipnet_allocation_counter flipnet_catch_main Threads::Threads)
-catch_discover_tests(test_control TEST_PREFIX "control.")
+# Label "runtime": runtime/control's own tests, which the memcheck preset runs under valgrind.
+catch_discover_tests(test_control TEST_PREFIX "control." PROPERTIES LABELS runtime)

@@ -12,4 +12,5 @@ target_compile_definitions(test_runtime PRIVATE ${FLIPNET_TEST_DEFINITIONS})
 # KISS FFT directly: test_real_fft.cc compares the runtime's FFT with KISS FFT's own.
 target_link_libraries(test_runtime PRIVATE flipnet::runtime flipnet::port_linux kissfft::kissfft-float
   flipnet_allocation_counter flipnet_catch_main)
-catch_discover_tests(test_runtime)
+# Label "runtime": runtime/'s own tests, which the memcheck preset runs under valgrind.
+catch_discover_tests(test_runtime PROPERTIES LABELS runtime)
