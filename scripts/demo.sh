@@ -8,12 +8,16 @@
 # build/demo/ecu-summary.json (docs/ecu.md).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${FLIPNET_BUILD_DIR:-$root/build}
+[ -z "${FLIPNET_BUILD_DIR:-}" ] || { echo "demo.sh: FLIPNET_BUILD_DIR is not used: the demo" \
+  "builds in build/, the host preset's folder (CMakePresets.json); unset it" >&2; exit 2; }
+build=$root/build
 out=$build/demo
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh" -DFLIPNET_BUILD_TESTS=OFF
-mkdir -p "$out"
 cd "$root"
+# The host preset's tree, only the four programs the demo runs (build preset demo).
+cmake --preset host > /dev/null
+CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} cmake --build --preset demo
+mkdir -p "$out"
 
 # 1. The blob is the checkpoint, exported with the manifest's flags (its CAN binding included).
 mapfile -t export_args < <(/usr/bin/python3 -c '

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Builds flipnet-rt for an ECU target and runs its tests on the target's architecture under
-# qemu-user (docs/targets.md). Installs what it needs first (scripts/setup.sh --target).
+# qemu-user (docs/targets.md): installs what it needs (scripts/setup.sh --target), then runs the
+# CMake workflow preset of that name (CMakePresets.json), in build-<preset>/.
 # Usage: scripts/target.sh aarch64|armhf [--static] [--no-test]
-#   --static   FLIPNET_STATIC_FIRMWARE: programs that need no shared library but glibc's
+#   --static   preset <target>-static (FLIPNET_STATIC_FIRMWARE): programs that need no shared
+#              library but glibc's
 #   --no-test  configure and build only
-# The build is the CMake preset of that name (CMakePresets.json), in build-<preset>/. With
-# FLIPNET_HOST_EXPORT=path the tests use that host flipnet-export instead of building one.
+# With FLIPNET_HOST_EXPORT=path in the environment the tests use that host flipnet-export instead
+# of building one (the cross presets read it).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -ge 1 ] || { echo "usage: scripts/target.sh aarch64|armhf [--static] [--no-test]" >&2; exit 2; }
@@ -27,14 +29,11 @@ for arg in "$@"; do
 done
 "$root/scripts/setup.sh" "${setup_args[@]}"
 cd "$root"
-configure_args=()
-[ -z "${FLIPNET_HOST_EXPORT:-}" ] || configure_args+=("-DFLIPNET_HOST_EXPORT=$FLIPNET_HOST_EXPORT")
-start=$SECONDS
-cmake --preset "$preset" "${configure_args[@]}" > /dev/null
-cmake --build --preset "$preset" -j "$(nproc)"
-echo "target.sh: $preset built in $((SECONDS - start)) s; size report: build-$preset/size-report.md"
+export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
+export CTEST_PARALLEL_LEVEL=${CTEST_PARALLEL_LEVEL:-$(nproc)}
 if [ "$run_tests" = 1 ]; then
-  start=$SECONDS
-  ctest --preset "$preset" -j "$(nproc)"
-  echo "target.sh: $preset tests passed in $((SECONDS - start)) s"
+  cmake --workflow --preset "$preset"
+else
+  cmake --preset "$preset" && cmake --build --preset "$preset"
 fi
+echo "target.sh: size report: build-$preset/size-report.md"

@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# The test command: installs what is missing, builds, and runs every test with CTest; then the
-# hardening stages (docs/hardening.md): static analysis of runtime/ and ports/, runtime/'s tests
-# under valgrind memcheck, and each libFuzzer target for a fixed time; then cross-builds the
-# aarch64 static firmware and runs its tests under qemu-user (docs/targets.md); then builds again
-# with AddressSanitizer and UndefinedBehaviorSanitizer and runs every test once more. Each
-# stage's time is printed at the end.
+# The test command: installs what is missing, then runs CMake's workflow presets
+# (CMakePresets.json), each configure, build and CTest: the host build with every test; the
+# hardening stages (docs/hardening.md): static analysis of runtime/ and ports/ (preset analysis),
+# runtime/'s tests under valgrind memcheck (test preset memcheck) and each libFuzzer target for
+# 30 s (preset fuzz); the aarch64 static firmware with its tests under qemu-user (preset
+# aarch64-static, docs/targets.md); and the host build again with AddressSanitizer and
+# UndefinedBehaviorSanitizer (preset host-sanitize). Each stage's time is printed at the end.
 # Usage: scripts/test.sh [--no-targets] [--armhf] [--no-hardening] [--no-sanitize]
 #   (CI runs it without options; --armhf adds the armhf cross build, ~13 min, which does not fit
-#   in CI's 45 minutes beside the hardening stages: docs/targets.md)
+#   in CI's 40 minutes beside the hardening stages: docs/targets.md)
+# Build folders are the presets' own: build/, build-analysis/, build-fuzz/, build-aarch64-static/,
+# build-armhf/, build-sanitize/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+[ -z "${FLIPNET_BUILD_DIR:-}" ] || { echo "test.sh: FLIPNET_BUILD_DIR is not used: each stage" \
+  "builds in its preset's folder (build/, build-*/: CMakePresets.json); unset it" >&2; exit 2; }
 sanitize=1
 targets=1
 armhf=0
@@ -38,39 +43,43 @@ trap 'printf "test.sh: %s\n" "${stages[@]}"' EXIT
 setup_args=()
 # The hardening tools include clang-14 and its sanitizer runtimes, which the sanitizer stage uses.
 if [ "$hardening" = 1 ] || [ "$sanitize" = 1 ]; then setup_args+=(--hardening); fi
+if [ "$targets" = 1 ]; then
+  setup_args+=(--target aarch64 --static)
+  [ "$armhf" = 1 ] && setup_args+=(--target armhf)
+fi
 "$root/scripts/setup.sh" "${setup_args[@]}"
 stage_done setup
+cd "$root"
+# Both cores for every build and test run, unless the caller says otherwise.
+export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
+export CTEST_PARALLEL_LEVEL=${CTEST_PARALLEL_LEVEL:-$(nproc)}
 # setup.sh installed the CAN bench (User-Mode Linux): from here a HIL test that cannot boot it
 # fails instead of skipping.
 export CAN_BENCH_REQUIRED=1
-build=${FLIPNET_BUILD_DIR:-$root/build}
-FLIPNET_BUILD_DIR=$build "$root/scripts/build.sh" -DFLIPNET_WERROR=ON -DFLIPNET_BUILD_TESTS=ON
-stage_done "host build"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
-stage_done "host tests"
+cmake --workflow --preset host
+stage_done "host build and tests"
 if [ "$hardening" = 1 ]; then
-  "$root/scripts/static-analysis.sh"
+  cmake --workflow --preset analysis
   stage_done "static analysis"
-  "$root/scripts/memcheck.sh" "$build"
+  # -T memcheck reads build/DartConfiguration.tcl, which CTest 3.25 looks for in the current
+  # folder unless --test-dir names the preset's build folder.
+  ctest --preset memcheck --test-dir build -T memcheck
   stage_done "valgrind memcheck"
-  "$root/scripts/fuzz.sh" --seconds 30
+  cmake --workflow --preset fuzz
   stage_done "fuzz (30 s per target)"
 fi
 if [ "$targets" = 1 ]; then
-  # The target's tests export their blobs with the host's flipnet-export just built.
-  export FLIPNET_HOST_EXPORT=$build/tools/export/flipnet-export
-  "$root/scripts/target.sh" aarch64 --static
+  # The target's tests export their blobs with the host's flipnet-export just built, which the
+  # cross presets take from FLIPNET_HOST_EXPORT (cmake/host_exporter.cmake) instead of building one.
+  export FLIPNET_HOST_EXPORT=$root/build/tools/export/flipnet-export
+  cmake --workflow --preset aarch64-static
   stage_done "aarch64 static firmware"
   if [ "$armhf" = 1 ]; then
-    "$root/scripts/target.sh" armhf
+    cmake --workflow --preset armhf
     stage_done "armhf"
   fi
 fi
 if [ "$sanitize" = 1 ]; then
-  # The host-sanitize preset: clang-14 with ASan + UBSan, in build-sanitize/ (docs/hardening.md).
-  cd "$root"
-  cmake --preset host-sanitize > /dev/null
-  cmake --build --preset host-sanitize -j "$(nproc)"
-  ctest --preset host-sanitize -j "$(nproc)"
+  cmake --workflow --preset host-sanitize
   stage_done "ASan + UBSan build and tests"
 fi
