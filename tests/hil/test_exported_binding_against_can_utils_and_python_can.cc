@@ -169,7 +169,7 @@ std::vector<PeerFrame> peer_frames(const std::string& output) {
 }  // namespace
 
 TEST_CASE(
-    "cansend frames pass the binding's kernel filters and decode to the DBC's values; "
+    "cansend frames pass the binding's kernel filters and decode to the DBC's values, "
     "unbound ids never arrive",
     "[binding]") {
   Bound b;
@@ -217,7 +217,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "python-can frames with the script's own E2E decode or are rejected by their status; "
+    "python-can frames with the script's own E2E decode or are rejected by their status, "
     "the action frames reach python-can with the expected bytes",
     "[binding]") {
   Bound b;
