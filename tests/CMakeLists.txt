@@ -26,6 +26,16 @@ if(TARGET flipnet_checkpoint)
   target_link_libraries(flipnet_test_models PUBLIC flipnet_checkpoint)
 endif()
 
+# Hostile inputs under a time and memory budget (support/bounded_test.cmake), and the proof that
+# the harness fails each overrun it guards against.
+include(support/bounded_test.cmake)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME bounded.harness_fails_every_overrun_and_stray_write
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/bounded_run_self_test.py)
+  set_tests_properties(bounded.harness_fails_every_overrun_and_stray_write PROPERTIES
+    LABELS bounded)
+endif()
+
 # A cross build (docs/targets.md) runs what runs on the target, under the emulator: the runtime,
 # the CAN codec, the control loop, the port's host tests, the target's programs and the golden
 # and model cases (blobs from the host's flipnet-export, actions from the target's
