@@ -2,6 +2,7 @@
 // and the SHA-256 of the file it read, and dispatches GOPS run folders.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 
 #include "tests/checkpoint/test_support.h"
 #include "tools/common/file_bytes.h"
@@ -62,12 +63,24 @@ TEST_CASE("reader: an iteration file only makes sense for a run folder") {
                     Contains("can only be chosen for a GOPS run folder"));
 }
 
-TEST_CASE("reader: files above the size cap and folders-as-files are refused") {
-  CHECK_THROWS_WITH(read_file_bytes(testing::fixture("views.pt"), 1000),
-                    Contains("views.pt: larger than 1000 bytes"));
-  CHECK(read_file_bytes(testing::fixture("views.pt"), 1u << 20).size() > 1000);
+TEST_CASE("reader: files above their kind's cap and folders-as-files are refused") {
+  const FileKind small{"checkpoint", 1000};
+  CHECK_THROWS_WITH(read_file_bytes(testing::fixture("views.pt"), small),
+                    Contains("views.pt: checkpoint of ") && Contains("the limit is 1000"));
+  CHECK(read_file_bytes(testing::fixture("views.pt"), FileKind{"checkpoint", 1u << 20}).size() >
+        1000);
   testing::ScratchDir dir;
-  CHECK_THROWS_WITH(read_file_bytes(dir.path()), Contains("not a regular file"));
+  CHECK_THROWS_WITH(read_file_bytes(dir.path(), kCheckpointFile), Contains("not a regular file"));
+  CHECK_THROWS_WITH(read_file_bytes(dir.path("absent"), kCheckpointFile), Contains("no such file"));
+}
+
+TEST_CASE("reader: a file is read up to its declared size, and one that yields more is refused") {
+  CHECK_THROWS_WITH(read_file_bytes("/proc/self/status", kJsonConfigFile),
+                    Contains("/proc/self/status: JSON config yields more bytes than its declared "
+                             "size of 0"));
+  testing::ScratchDir dir;
+  { std::ofstream(dir.path("empty.json")); }
+  CHECK(read_file_bytes(dir.path("empty.json"), kJsonConfigFile).empty());
 }
 
 TEST_CASE("sha256_hex: known digests") {

@@ -13,7 +13,7 @@ namespace {
 using Catch::Contains;
 
 TensorMap read_fixture(const std::string& name) {
-  return read_safetensors(read_file_bytes(testing::fixture(name)), name);
+  return read_safetensors(read_file_bytes(testing::fixture(name), kCheckpointFile), name);
 }
 
 TEST_CASE("safetensors: every dtype, rank-0, empty, metadata, keys out of offset order") {

@@ -10,7 +10,7 @@ namespace flipnet::tools {
 namespace {
 
 TensorMap read_fixture(const std::string& name) {
-  return read_torch_zip(read_file_bytes(testing::fixture(name)), name);
+  return read_torch_zip(read_file_bytes(testing::fixture(name), kCheckpointFile), name);
 }
 
 TEST_CASE("torch zip: every dtype widens exactly to double (plain dict top level)") {

@@ -11,7 +11,7 @@ namespace {
 
 TEST_CASE("torch zip views: values equal PyTorch's contiguous copies") {
   const TensorMap tensors =
-      read_torch_zip(read_file_bytes(testing::fixture("views.pt")), "views.pt");
+      read_torch_zip(read_file_bytes(testing::fixture("views.pt"), kCheckpointFile), "views.pt");
   testing::check_matches_expected("views.pt", tensors);
 
   const Tensor& base = tensors.at("base");

@@ -76,7 +76,7 @@ TEST_CASE("wrapped: --key on a file without a wrapper, a safetensors file or a r
 
 TEST_CASE("wrapped: the recognition picks among several state dicts, or names them") {
   const std::vector<uint8_t> bytes =
-      read_file_bytes(testing::fixture("nested_training_checkpoint.pt"));
+      read_file_bytes(testing::fixture("nested_training_checkpoint.pt"), kCheckpointFile);
   StateDictChoice none;
   none.recognised = [](const std::string&, const TensorMap&) { return false; };
   CHECK_THROWS_WITH(read_torch_checkpoint(bytes, "n.pt", none),

@@ -1,40 +1,75 @@
 #include "tools/common/file_bytes.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <memory>
 
 #include "tools/common/tool_error.h"
 
 namespace flipnet::tools {
+namespace {
 
-std::vector<uint8_t> read_file_bytes(const std::string& path, uint64_t max_bytes) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
-    throw ToolError(path + ": no such file");
+class Descriptor {
+ public:
+  explicit Descriptor(int fd) : fd_(fd) {}
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
+  ~Descriptor() {
+    if (fd_ >= 0) ::close(fd_);
   }
-  if (!std::filesystem::is_regular_file(status)) {
-    throw ToolError(path + ": not a regular file");
-  }
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw ToolError(path + ": cannot open: " + std::strerror(errno));
+  int get() const { return fd_; }
 
-  // Read in chunks instead of trusting a size taken before the read.
-  std::vector<uint8_t> bytes;
-  uint8_t chunk[1 << 16];
-  for (;;) {
-    const size_t n = std::fread(chunk, 1, sizeof chunk, file.get());
-    if (bytes.size() + n > max_bytes) {
-      throw ToolError(path + ": larger than " + std::to_string(max_bytes) +
-                      " bytes; not a control-policy checkpoint");
-    }
-    bytes.insert(bytes.end(), chunk, chunk + n);
-    if (n < sizeof chunk) break;
+ private:
+  int fd_;
+};
+
+// Up to `n` bytes into `out`, retrying interrupted and short reads; fewer only at end of file.
+size_t read_up_to(int fd, uint8_t* out, size_t n, const std::string& path) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t got = ::read(fd, out + done, n - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw ToolError(path + ": read error: " + std::strerror(errno));
+    if (got == 0) break;
+    done += static_cast<size_t>(got);
   }
-  if (std::ferror(file.get())) throw ToolError(path + ": read error: " + std::strerror(errno));
+  return done;
+}
+
+}  // namespace
+
+std::vector<uint8_t> read_file_bytes(const std::string& path, const FileKind& kind) {
+  const std::string what = path + ": " + kind.name;
+  const Descriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+  if (file.get() < 0) {
+    if (errno == ENOENT) throw ToolError(path + ": no such file");
+    throw ToolError(path + ": cannot open: " + std::strerror(errno));
+  }
+  struct stat info {};
+  if (::fstat(file.get(), &info) != 0)
+    throw ToolError(path + ": cannot stat: " + std::strerror(errno));
+  if (!S_ISREG(info.st_mode)) throw ToolError(path + ": not a regular file");
+  const uint64_t size = static_cast<uint64_t>(info.st_size);
+  if (size > kind.max_bytes) {
+    throw ToolError(what + " of " + std::to_string(size) + " bytes is too large; the limit is " +
+                    std::to_string(kind.max_bytes));
+  }
+
+  // Exactly the declared size, then one probe: a file that yields more is not what it said.
+  std::vector<uint8_t> bytes(static_cast<size_t>(size));
+  const size_t got = read_up_to(file.get(), bytes.data(), bytes.size(), path);
+  if (got < bytes.size()) {
+    throw ToolError(what + " ended after " + std::to_string(got) + " of its declared " +
+                    std::to_string(size) + " bytes (changed while being read)");
+  }
+  uint8_t probe[4096];
+  if (read_up_to(file.get(), probe, sizeof probe, path) != 0) {
+    throw ToolError(what + " yields more bytes than its declared size of " + std::to_string(size) +
+                    " (a pseudo-file such as /proc/self/pagemap?); only regular files are read");
+  }
   return bytes;
 }
 

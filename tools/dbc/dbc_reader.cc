@@ -11,7 +11,7 @@
 namespace flipnet::tools {
 
 DbcDatabase read_dbc_file(const std::string& path) {
-  const std::vector<uint8_t> bytes = read_file_bytes(path, kMaxDbcBytes);
+  const std::vector<uint8_t> bytes = read_file_bytes(path, FileKind{"DBC file", kMaxDbcBytes});
   return parse_dbc(std::string(bytes.begin(), bytes.end()), path);
 }
 

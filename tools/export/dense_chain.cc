@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <string_view>
 
 #include "tools/common/tool_error.h"
 #include "tools/export/sequential_modules.h"
@@ -25,7 +26,7 @@ bool split_key(const std::string& key, const std::string& prefix, int* index, st
   return true;
 }
 
-bool is_weight_param(const std::string& p) {
+bool is_weight_param(std::string_view p) {
   return p == "weight" || p == "weight_orig" || p == "parametrizations.weight.original";
 }
 
@@ -69,14 +70,12 @@ DenseSpec read_layer(const TensorMap& tensors, const std::string& base, bool* sp
 
 }  // namespace
 
-bool has_dense_chain(const TensorMap& tensors, const std::string& prefix) {
-  for (auto it = tensors.lower_bound(prefix); it != tensors.end(); ++it) {
-    if (it->first.compare(0, prefix.size(), prefix) != 0) break;
-    int index = 0;
-    std::string param;
-    if (split_key(it->first, prefix, &index, &param) && is_weight_param(param)) return true;
-  }
-  return false;
+bool is_dense_chain_weight(const std::string& key, size_t prefix_size) {
+  size_t pos = prefix_size;
+  while (pos < key.size() && std::isdigit(static_cast<unsigned char>(key[pos]))) ++pos;
+  if (pos == prefix_size || pos - prefix_size > 6 || pos >= key.size() || key[pos] != '.')
+    return false;
+  return is_weight_param(std::string_view(key).substr(pos + 1));
 }
 
 std::vector<std::string> dense_chain_keys(const TensorMap& tensors, const std::string& prefix) {

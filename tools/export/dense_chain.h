@@ -15,8 +15,9 @@
 
 namespace flipnet::tools {
 
-// Does some key look like prefix + "<digits>.weight" (or a spectral-norm weight)?
-bool has_dense_chain(const TensorMap& tensors, const std::string& prefix);
+// Is `key` its first `prefix_size` bytes + "<digits>.weight" (or a spectral-norm weight)? Costs
+// the digits and the weight's name, never the prefix, so every prefix of a key can be asked.
+bool is_dense_chain_weight(const std::string& key, size_t prefix_size);
 
 // Every key of the form prefix + "<digits>." + anything.
 std::vector<std::string> dense_chain_keys(const TensorMap& tensors, const std::string& prefix);

@@ -18,15 +18,71 @@ bool has_key(const TensorMap& t, const std::string& key) {
   return t.find(key) != t.end();
 }
 
-void add_keys_with_prefix(const TensorMap& t, const std::string& prefix,
-                          std::set<std::string>* out) {
-  for (auto it = t.lower_bound(prefix);
-       it != t.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
-    out->insert(it->first);
+// Distinct key prefixes holding an nn.Linear chain. A GOPS container has one per network
+// (policy, its target, two critics and theirs, with pi./mlp./K.K. inside: about 20); the
+// candidates are compared in pairs, so their number is bounded.
+constexpr size_t kMaxChainPrefixes = 64;
+
+// Keys used by all candidate layouts together, per tensor. A key belongs to at most 3 in every
+// supported layout (a GOPS LipsNet's pi.mlp.{2j} is also a plain MLP's); nested numbered
+// prefixes ("0.0.0.weight") could put one key in every candidate.
+constexpr size_t kMaxCandidateUsesPerTensor = 4;
+
+// Every P (empty or ending in '.') such that P + "<digits>." + weight exists, in one pass over
+// the keys: each key is asked once per '.'-separated segment.
+std::set<std::string> chain_prefixes(const TensorMap& t) {
+  std::set<std::string> out;
+  for (const auto& entry : t) {
+    const std::string& key = entry.first;
+    size_t start = 0;
+    while (start < key.size()) {
+      if (is_dense_chain_weight(key, start) && out.insert(key.substr(0, start)).second &&
+          out.size() > kMaxChainPrefixes) {
+        throw ToolError("the checkpoint has more than " + std::to_string(kMaxChainPrefixes) +
+                        " key prefixes holding nn.Linear layers; the limit is " +
+                        std::to_string(kMaxChainPrefixes));
+      }
+      const size_t dot = key.find('.', start);
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+  }
+  return out;
 }
 
-void add_chain(const TensorMap& t, const std::string& prefix, KeyLayout* layout) {
-  for (const std::string& key : dense_chain_keys(t, prefix)) {
+// Counts the keys the candidates take, refusing more than kMaxCandidateUsesPerTensor per tensor
+// before they are copied.
+class CandidateBudget {
+ public:
+  explicit CandidateBudget(size_t tensors) : limit_(kMaxCandidateUsesPerTensor * tensors + 64) {}
+  void take(size_t keys) {
+    used_ += keys;
+    if (used_ > limit_)
+      throw ToolError("the candidate policy layouts use " + std::to_string(used_) +
+                      " keys in all, more than " + std::to_string(kMaxCandidateUsesPerTensor) +
+                      " per tensor (nested numbered prefixes?); the limit is " +
+                      std::to_string(limit_));
+  }
+
+ private:
+  size_t limit_;
+  size_t used_ = 0;
+};
+
+void add_keys_with_prefix(const TensorMap& t, const std::string& prefix, std::set<std::string>* out,
+                          CandidateBudget* budget) {
+  for (auto it = t.lower_bound(prefix);
+       it != t.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it) {
+    budget->take(1);
+    out->insert(it->first);
+  }
+}
+
+void add_chain(const TensorMap& t, const std::string& prefix, KeyLayout* layout,
+               CandidateBudget* budget) {
+  const std::vector<std::string> keys = dense_chain_keys(t, prefix);
+  budget->take(keys.size());
+  for (const std::string& key : keys) {
     layout->keys.insert(key);
     if (ends_with(key, ".weight_orig") || ends_with(key, ".parametrizations.weight.original"))
       layout->spectral_norm = true;
@@ -39,25 +95,6 @@ void add_limits(const TensorMap& t, const std::string& prefix, KeyLayout* layout
   }
 }
 
-// Every P (empty or ending in '.') such that P + "<digits>." + weight exists.
-std::set<std::string> chain_prefixes(const TensorMap& t) {
-  std::set<std::string> out;
-  for (const auto& entry : t) {
-    const std::string& key = entry.first;
-    size_t start = 0;
-    while (start < key.size()) {
-      const std::string prefix = key.substr(0, start);
-      if (std::isdigit(static_cast<unsigned char>(key[start])) && out.count(prefix) == 0 &&
-          has_dense_chain(t, prefix))
-        out.insert(prefix);
-      const size_t dot = key.find('.', start);
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-  }
-  return out;
-}
-
 // GOPS trains several networks in one ApproxContainer; only the policy is exported by default.
 bool is_skipped_root(const std::string& prefix) {
   const std::string root = prefix.substr(0, prefix.find('.'));
@@ -68,13 +105,14 @@ bool is_skipped_root(const std::string& prefix) {
 std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
   std::vector<KeyLayout> out;
   const std::set<std::string> chains = chain_prefixes(t);
+  CandidateBudget budget(t.size());
   for (const std::string& p : chains) {
     KeyLayout mlp{LayoutKind::kMlp, p, {}, false, ""};
-    add_chain(t, p, &mlp);
+    add_chain(t, p, &mlp, &budget);
     out.push_back(mlp);
     if (ends_with(p, "pi.")) {
       KeyLayout gops{LayoutKind::kGopsMlp, p.substr(0, p.size() - 3), {}, false, ""};
-      add_chain(t, p, &gops);
+      add_chain(t, p, &gops, &budget);
       add_limits(t, gops.prefix, &gops);
       out.push_back(gops);
     }
@@ -84,8 +122,8 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
       if (separated || has_key(t, q + "log_std")) {
         KeyLayout gauss{
             LayoutKind::kStochastic, q, {}, false, separated ? "mlp_separated" : "parameter"};
-        add_chain(t, p, &gauss);
-        if (separated) add_chain(t, q + "log_std.", &gauss);
+        add_chain(t, p, &gauss, &budget);
+        if (separated) add_chain(t, q + "log_std.", &gauss, &budget);
         if (!separated) gauss.keys.insert(q + "log_std");
         add_limits(t, q, &gauss);
         out.push_back(gauss);
@@ -95,7 +133,7 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
       const std::string q = p.substr(0, p.size() - 7);
       if (has_key(t, q + "act_high_lim") || has_key(t, q + "act_low_lim")) {
         KeyLayout gauss{LayoutKind::kStochastic, q, {}, false, "mlp_shared"};
-        add_chain(t, p, &gauss);
+        add_chain(t, p, &gauss, &budget);
         add_limits(t, q, &gauss);
         out.push_back(gauss);
       }
@@ -104,15 +142,15 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
       const std::string q = p.substr(0, p.size() - 4);
       if (has_key(t, q + "filter_kernel")) {
         KeyLayout flip{LayoutKind::kFlipNet, q, {q + "filter_kernel"}, false, ""};
-        add_chain(t, p, &flip);
-        add_keys_with_prefix(t, q + "norm_layer.", &flip.keys);
+        add_chain(t, p, &flip, &budget);
+        add_keys_with_prefix(t, q + "norm_layer.", &flip.keys, &budget);
         out.push_back(flip);
       }
       if (ends_with(q, "pi.") && (has_key(t, q + "K.K") || chains.count(q + "K.K.") != 0)) {
         KeyLayout lips{LayoutKind::kGopsLipsNet, q.substr(0, q.size() - 3), {}, false, ""};
-        add_chain(t, p, &lips);
+        add_chain(t, p, &lips, &budget);
         if (has_key(t, q + "K.K")) lips.keys.insert(q + "K.K");
-        add_chain(t, q + "K.K.", &lips);
+        add_chain(t, q + "K.K.", &lips, &budget);
         add_limits(t, lips.prefix, &lips);
         out.push_back(lips);
       }
@@ -121,9 +159,9 @@ std::vector<KeyLayout> raw_candidates(const TensorMap& t) {
       const std::string q = p.substr(0, p.size() - 6);
       if (has_key(t, q + "k_net.k") || chains.count(q + "k_net.k.") != 0) {
         KeyLayout lips{LayoutKind::kLipsNet, q, {}, false, ""};
-        add_chain(t, p, &lips);
+        add_chain(t, p, &lips, &budget);
         if (has_key(t, q + "k_net.k")) lips.keys.insert(q + "k_net.k");
-        add_chain(t, q + "k_net.k.", &lips);
+        add_chain(t, q + "k_net.k.", &lips, &budget);
         out.push_back(lips);
       }
     }

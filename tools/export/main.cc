@@ -116,7 +116,8 @@ int run_inspect(const Cli& cli) {
   if (!cli.input.empty() || !cli.output.empty() || !cli.c_array.empty() || !cli.values.empty() ||
       cli.force || !cli.iteration_file.empty() || !cli.key.empty() || cli.has_binding_flags())
     throw ToolError("--inspect takes only the blob to inspect, no other arguments");
-  const ft::InspectReport report = ft::inspect_blob(ft::read_file_bytes(cli.inspect), cli.inspect);
+  const ft::InspectReport report =
+      ft::inspect_blob(ft::read_file_bytes(cli.inspect, ft::kBlobFile), cli.inspect);
   std::cout << report.text;
   if (!report.ok) throw ToolError(cli.inspect + ": the runtime refuses this blob: " + report.error);
   return 0;
@@ -145,7 +146,7 @@ int run_export(const Cli& cli) {
                                                          : "--iteration-file";
       throw ToolError(flag + " does not apply when the input " + cli.input + " is already a blob");
     }
-    const std::vector<uint8_t> blob = ft::read_file_bytes(cli.input);
+    const std::vector<uint8_t> blob = ft::read_file_bytes(cli.input, ft::kBlobFile);
     ft::require_runtime_accepts(blob.data(), blob.size(), cli.input);
     ft::write_file_atomically(cli.output, ft::make_c_array_header(blob, cli.c_array, cli.input),
                               cli.force);

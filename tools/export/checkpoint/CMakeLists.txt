@@ -13,11 +13,14 @@ add_library(flipnet_checkpoint STATIC
   checkpoint_reader.cc
   element_type.cc
   gops_run.cc
+  json_depth.cc
   module_state_dict.cc
   pickle_globals.cc
   pickle_machine.cc
   pickle_torch_args.cc
+  checkpoint_limits.cc
   safetensors_file.cc
+  safetensors_header.cc
   sha256_hex.cc
   state_dict_entry.cc
   tensor_shape.cc

@@ -43,7 +43,7 @@ CheckpointSource read_checkpoint(const std::string& path_or_run_dir,
     throw ToolError(path_or_run_dir + ": a GOPS iteration file ('" + gops_iteration_file +
                     "') can only be chosen for a GOPS run folder, and this is not a folder");
   }
-  const std::vector<uint8_t> bytes = read_file_bytes(path_or_run_dir);
+  const std::vector<uint8_t> bytes = read_file_bytes(path_or_run_dir, kCheckpointFile);
   const CheckpointFormat format = detect_checkpoint_format(bytes);
   refuse_unreadable_format(format, bytes, path_or_run_dir);
   if (format == CheckpointFormat::kTorchZip) {

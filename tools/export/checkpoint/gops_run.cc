@@ -8,6 +8,7 @@
 #include "tools/common/file_bytes.h"
 #include "tools/common/tool_error.h"
 #include "tools/export/checkpoint/checkpoint_format.h"
+#include "tools/export/checkpoint/json_depth.h"
 #include "tools/export/checkpoint/torch_checkpoint.h"
 
 namespace flipnet::tools {
@@ -15,6 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// Nesting of config.json: GOPS writes 2 (the object, its lists); more is not a GOPS config, and
+// its tree would cost far more than its bytes.
+constexpr size_t kMaxConfigDepth = 32;
+
+// obsv_dim and action_dim: broadcast settings allocate one double per dimension. A humanoid
+// observes 376 values and acts on 17; 65,536 is beyond any vector a control policy reads.
+constexpr int kMaxConfigDimension = 65'536;
 
 const char* json_type(const json& value) {
   switch (value.type()) {
@@ -69,6 +78,15 @@ class ConfigReader {
   int positive_int(const char* key) const {
     const int v = integer(key, require(key));
     if (v <= 0) fail(key, "must be positive, got " + std::to_string(v));
+    return v;
+  }
+  int dimension(const char* key) const {
+    const int v = positive_int(key);
+    if (v > kMaxConfigDimension)
+      fail(key, "is " + std::to_string(v) +
+                    ", more than a policy's inputs or outputs can be; the "
+                    "limit is " +
+                    std::to_string(kMaxConfigDimension));
     return v;
   }
   double number(const char* key, const json& value) const {
@@ -174,10 +192,11 @@ GopsConfig read_gops_config(const std::string& config_path) {
                     ": missing; a GOPS run folder holds config.json next to "
                     "apprfunc/");
   }
-  return parse_gops_config(read_file_bytes(config_path), config_path);
+  return parse_gops_config(read_file_bytes(config_path, kJsonConfigFile), config_path);
 }
 
 GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::string& config_path) {
+  check_json_depth(bytes, kMaxConfigDepth, config_path);
   json root;
   try {
     root = json::parse(bytes.begin(), bytes.end());
@@ -188,8 +207,8 @@ GopsConfig parse_gops_config(const std::vector<uint8_t>& bytes, const std::strin
   const ConfigReader in(root, config_path);
 
   GopsConfig config;
-  config.obs_dim = in.positive_int("obsv_dim");
-  config.action_dim = in.positive_int("action_dim");
+  config.obs_dim = in.dimension("obsv_dim");
+  config.action_dim = in.dimension("action_dim");
   config.action_high = in.per_action("action_high_limit", config.action_dim);
   config.action_low = in.per_action("action_low_limit", config.action_dim);
   config.policy_func_type = in.string("policy_func_type", in.require("policy_func_type"));
@@ -274,7 +293,7 @@ GopsRun read_gops_run(const std::string& run_dir, const std::string& iteration_f
   run.checkpoint_path = choice.path;
   run.choice_note = choice.note;
   run.config.iteration_file = fs::path(run.checkpoint_path).filename().string();
-  run.checkpoint_bytes = read_file_bytes(run.checkpoint_path);
+  run.checkpoint_bytes = read_file_bytes(run.checkpoint_path, kCheckpointFile);
   const CheckpointFormat format = detect_checkpoint_format(run.checkpoint_bytes);
   refuse_unreadable_format(format, run.checkpoint_bytes, run.checkpoint_path);
   if (format != CheckpointFormat::kTorchZip) {

@@ -4,6 +4,7 @@
 
 #include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/checkpoint_limits.h"
 
 namespace flipnet::tools {
 namespace {
@@ -11,6 +12,12 @@ namespace {
 using Kind = PickleValue::Kind;
 
 constexpr int kMaxDepth = 64;  // nn.Module nesting; a cycle through the memo would not end
+// Modules visited, a submodule shared through the memo counted each time it is reached (a chain
+// of shared pairs would double at every level). A humanoid policy has tens; a large language
+// model a few thousand.
+constexpr size_t kMaxModulesVisited = 65'536;
+// Text attributes kept: the exporter reads words ("tanh") and class names from them.
+constexpr size_t kMaxAttributeTextBytes = 256;
 
 const PickleValue* attribute(const PickleValue& object, const std::string& name) {
   if (object.kind != Kind::kObject || object.object_state == nullptr) return nullptr;
@@ -29,6 +36,10 @@ class ModuleWalker {
     if (depth > kMaxDepth)
       throw ToolError(where_ + ": modules nested deeper than " + std::to_string(kMaxDepth) +
                       " at " + shown);
+    if (++visited_ > kMaxModulesVisited)
+      throw ToolError(where_ + ": more than " + std::to_string(kMaxModulesVisited) +
+                      " modules reached at " + shown + "; the limit is " +
+                      std::to_string(kMaxModulesVisited));
     ModuleRecord& record = out_.modules[path];
     record.class_name = pickle_class_name(module);
     for (const auto& [key, value] : module.object_state->dict->entries) {
@@ -42,6 +53,11 @@ class ModuleWalker {
       if (key->kind != Kind::kString)
         throw ToolError(where_ + ": " + shown + " has a submodule whose name is not a str");
       if (child->kind == Kind::kNone) continue;
+      if (path.size() + key->text.size() >= kMaxTensorNameBytes)
+        throw ToolError(where_ + ": " + shown + " has a submodule '" +
+                        printable(key->text.substr(0, 40)) + "' whose path is longer than " +
+                        std::to_string(kMaxTensorNameBytes) + " bytes; the limit is " +
+                        std::to_string(kMaxTensorNameBytes));
       const std::string child_path = path.empty() ? key->text : path + "." + key->text;
       if (!is_module_object(*child))
         throw ToolError(where_ + ": submodule '" + printable(child_path) + "' is a " +
@@ -71,7 +87,7 @@ class ModuleWalker {
         record->numbers[name] = v.real;
         break;
       case Kind::kString:
-        record->texts[name] = v.text;
+        if (v.text.size() <= kMaxAttributeTextBytes) record->texts[name] = v.text;
         break;
       case Kind::kClass:
         record->texts[name] = pickle_class_name(v);
@@ -104,6 +120,7 @@ class ModuleWalker {
 
   std::string where_;
   ModuleStateDict out_;
+  size_t visited_ = 0;
 };
 
 }  // namespace

@@ -188,7 +188,8 @@ class PickleMachine {
   void op_persistent_id();
   void set_item(PickleValue* dict, PickleValue* key, PickleValue* value);
   PickleValue* rebuild_tensor(const PickleValue& args);
-  std::string canonical_key(const PickleValue& key);
+  PickleValue::DictKey dict_key(const PickleValue& key);
+  void push_string(uint64_t length, const char* what);
 
   const uint8_t* data_;
   size_t size_;
@@ -200,6 +201,7 @@ class PickleMachine {
   std::vector<PickleValue*> stack_;
   std::vector<size_t> marks_;
   std::unordered_map<uint64_t, PickleValue*> memo_;
+  size_t copied_items_ = 0;
 };
 
 void PickleMachine::op_global(const std::string& module, const std::string& name) {
@@ -212,19 +214,26 @@ void PickleMachine::op_global(const std::string& module, const std::string& name
   push(global);
 }
 
-std::string PickleMachine::canonical_key(const PickleValue& key) {
+PickleValue::DictKey PickleMachine::dict_key(const PickleValue& key) {
   switch (key.kind) {
     case Kind::kString:
-      return "s" + key.text;
+      return {'s', 0, &key.text, key.text_hash};
     case Kind::kInt:
-      return "i" + std::to_string(key.integer);
-    case Kind::kBool:
-      return key.boolean ? "i1" : "i0";  // Python: True == 1
+      return {'i', key.integer, nullptr, std::hash<int64_t>()(key.integer)};
+    case Kind::kBool:  // Python: True == 1
+      return {'i', key.boolean ? 1 : 0, nullptr, std::hash<int64_t>()(key.boolean ? 1 : 0)};
     case Kind::kNone:
-      return "n";
+      return {'n', 0, nullptr, 0};
     default:
       fail(std::string("dict key of type ") + pickle_kind_name(key.kind) + " is not supported");
   }
+}
+
+void PickleMachine::push_string(uint64_t length, const char* what) {
+  PickleValue* s = make(Kind::kString);
+  s->text = read_text(length, what);
+  s->text_hash = std::hash<std::string>()(s->text);
+  push(s);
 }
 
 void PickleMachine::set_item(PickleValue* dict, PickleValue* key, PickleValue* value) {
@@ -232,7 +241,7 @@ void PickleMachine::set_item(PickleValue* dict, PickleValue* key, PickleValue* v
     fail(std::string("SETITEM on a ") + pickle_kind_name(dict->kind) + ", not a dict");
   }
   auto& data = *dict->dict;
-  const auto [it, inserted] = data.index.emplace(canonical_key(*key), data.entries.size());
+  const auto [it, inserted] = data.index.emplace(dict_key(*key), data.entries.size());
   if (inserted) {
     data.entries.emplace_back(key, value);
   } else {
@@ -282,7 +291,15 @@ void PickleMachine::op_reduce(const char* op) {
       if (args->items.size() > 1 ||
           (args->items.size() == 1 && args->items[0]->kind != Kind::kList))
         fail("set() takes one list here");
-      if (!args->items.empty()) list->items = args->items[0]->items;
+      if (!args->items.empty()) {
+        // The copy is not paid for by pickle bytes (one list may be memoized and passed to set()
+        // again and again), so it counts against the value limit.
+        copied_items_ += args->items[0]->items.size();
+        if (copied_items_ > limits_.max_values)
+          fail("set() copies more than " + std::to_string(limits_.max_values) +
+               " items in all; the limit is " + std::to_string(limits_.max_values));
+        list->items = args->items[0]->items;
+      }
       return push(list);
     }
     case PickleGlobal::kReconstructor:  // copyreg._reconstructor(cls, object, None)
@@ -441,27 +458,19 @@ PickleTree PickleMachine::run() {
         break;
       }
       case 'X': {  // BINUNICODE
-        PickleValue* s = make(Kind::kString);
-        s->text = read_text(read_le(4, "BINUNICODE length"), "BINUNICODE");
-        push(s);
+        push_string(read_le(4, "BINUNICODE length"), "BINUNICODE");
         break;
       }
       case 0x8c: {  // SHORT_BINUNICODE
-        PickleValue* s = make(Kind::kString);
-        s->text = read_text(read_le(1, "SHORT_BINUNICODE length"), "SHORT_BINUNICODE");
-        push(s);
+        push_string(read_le(1, "SHORT_BINUNICODE length"), "SHORT_BINUNICODE");
         break;
       }
       case 0x8d: {  // BINUNICODE8
-        PickleValue* s = make(Kind::kString);
-        s->text = read_text(read_le(8, "BINUNICODE8 length"), "BINUNICODE8");
-        push(s);
+        push_string(read_le(8, "BINUNICODE8 length"), "BINUNICODE8");
         break;
       }
       case 'U': {  // SHORT_BINSTRING (torch.load decodes it as UTF-8)
-        PickleValue* s = make(Kind::kString);
-        s->text = read_text(read_le(1, "SHORT_BINSTRING length"), "SHORT_BINSTRING");
-        push(s);
+        push_string(read_le(1, "SHORT_BINSTRING length"), "SHORT_BINSTRING");
         break;
       }
       case 'K':

@@ -58,9 +58,23 @@ struct PickleValue {
     kClass,    // a class name (GLOBAL of a module class); never called
     kObject,   // an instance of a kClass (NEWOBJ or copyreg._reconstructor), with its BUILD state
   };
+  // A dict key as Python compares it (True == 1): the text is the key node's own, never copied,
+  // so one long string keying thousands of dicts costs its bytes once.
+  struct DictKey {
+    char kind;                // 's' str, 'i' int or bool, 'n' None
+    int64_t integer;          // 'i'
+    const std::string* text;  // 's': the key node's text
+    size_t hash;
+    bool operator==(const DictKey& o) const {
+      return kind == o.kind && integer == o.integer && (kind != 's' || *text == *o.text);
+    }
+  };
+  struct DictKeyHash {
+    size_t operator()(const DictKey& k) const { return k.hash; }
+  };
   struct DictData {
     std::vector<std::pair<const PickleValue*, const PickleValue*>> entries;  // insertion order
-    std::unordered_map<std::string, size_t> index;  // canonical key -> entries position
+    std::unordered_map<DictKey, size_t, DictKeyHash> index;  // key -> entries position
     const PickleValue* state = nullptr;  // BUILD argument (an OrderedDict's _metadata), or null
   };
 
@@ -68,7 +82,8 @@ struct PickleValue {
   bool boolean = false;
   int64_t integer = 0;
   double real = 0.0;
-  std::string text;    // kString; kGlobal, kClass: the name ("OrderedDict", "Linear", ...)
+  std::string text;      // kString; kGlobal, kClass: the name ("OrderedDict", "Linear", ...)
+  size_t text_hash = 0;  // kString: the hash of text, taken once when read
   std::string module;  // kGlobal, kClass: "collections", "torch._utils", "torch.nn.modules.linear"
   std::vector<const PickleValue*> items;      // kTuple, kList
   std::unique_ptr<DictData> dict;             // kDict, kOrderedDict

@@ -1,18 +1,16 @@
 #include "tools/export/checkpoint/safetensors_file.h"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
-#include <set>
 
 #include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/checkpoint_limits.h"
 #include "tools/export/checkpoint/element_type.h"
+#include "tools/export/checkpoint/safetensors_header.h"
 #include "tools/export/checkpoint/tensor_shape.h"
 
 namespace flipnet::tools {
 namespace {
-
-using nlohmann::json;
 
 constexpr uint64_t kMaxHeaderBytes = 100'000'000;  // the reference implementation's limit
 
@@ -24,58 +22,20 @@ struct Entry {
   uint64_t end = 0;
 };
 
-// nlohmann keeps one value of a repeated key silently; the parser callback sees every key, so
-// a set per open object catches repeats at any depth.
-json parse_header(const char* first, const char* last, const std::string& where) {
-  std::vector<std::set<std::string>> open_objects;
-  std::string duplicate;
-  auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-        open_objects.emplace_back();
-        break;
-      case json::parse_event_t::object_end:
-        if (!open_objects.empty()) open_objects.pop_back();
-        break;
-      case json::parse_event_t::key:
-        if (!open_objects.empty() &&
-            !open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
-          duplicate = parsed.get<std::string>();
-        }
-        break;
-      default:
-        break;
-    }
-    return true;
-  };
-  json header;
-  try {
-    header = json::parse(first, last, callback);
-  } catch (const json::exception& e) {
-    throw ToolError(where + ": header is not valid JSON: " + e.what());
-  }
-  if (!duplicate.empty()) {
-    throw ToolError(where + ": header has the key '" + printable(duplicate) + "' twice");
-  }
-  return header;
+[[noreturn]] void info_shape_error(const std::string& place) {
+  throw ToolError(place + ": 'shape' holds something other than a non-negative integer");
 }
 
-uint64_t to_offset(const json& value, const std::string& where) {
-  if (!value.is_number_unsigned()) throw ToolError(where + " must be a non-negative integer");
-  return value.get<uint64_t>();
-}
-
-Entry parse_entry(const std::string& name, const json& info, const std::string& where) {
-  const std::string place = where + ": tensor '" + printable(name) + "'";
-  if (!info.is_object()) throw ToolError(place + ": header entry is not an object");
+Entry parse_entry(const HeaderEntry& info, const std::string& where) {
+  const std::string place = where + ": tensor '" + printable(info.name) + "'";
+  if (!info.is_object) throw ToolError(place + ": header entry is not an object");
   Entry entry;
-  entry.name = name;
+  entry.name = info.name;
 
-  const auto dtype = info.find("dtype");
-  if (dtype == info.end() || !dtype->is_string()) {
+  if (!info.dtype.present || !info.dtype.is_string) {
     throw ToolError(place + ": 'dtype' is missing or not a string");
   }
-  const std::string dtype_name = dtype->get<std::string>();
+  const std::string& dtype_name = info.dtype.text;
   const std::optional<ElementType> type = safetensors_dtype(dtype_name);
   if (!type) {
     const bool low_precision = dtype_name.rfind("F8", 0) == 0 || dtype_name.rfind("F6", 0) == 0 ||
@@ -87,23 +47,24 @@ Entry parse_entry(const std::string& name, const json& info, const std::string& 
   }
   entry.type = *type;
 
-  const auto shape = info.find("shape");
-  if (shape == info.end() || !shape->is_array()) {
+  if (!info.shape.present || !info.shape.is_array) {
     throw ToolError(place + ": 'shape' is missing or not an array");
   }
-  for (const json& dim : *shape) {
-    if (!dim.is_number_unsigned() || dim.get<uint64_t>() > static_cast<uint64_t>(INT64_MAX)) {
-      throw ToolError(place + ": 'shape' holds something other than a non-negative integer");
-    }
-    entry.shape.push_back(dim.get<int64_t>());
+  for (const uint64_t dim : info.shape.numbers) {
+    if (dim > static_cast<uint64_t>(INT64_MAX)) info_shape_error(place);
+    entry.shape.push_back(static_cast<int64_t>(dim));
   }
+  if (info.shape.array_holds_other) info_shape_error(place);
 
-  const auto offsets = info.find("data_offsets");
-  if (offsets == info.end() || !offsets->is_array() || offsets->size() != 2) {
-    throw ToolError(place + ": 'data_offsets' is missing or not [BEGIN, END]");
+  const HeaderField& offsets = info.data_offsets;
+  if (!offsets.present || !offsets.is_array || offsets.array_holds_other ||
+      offsets.numbers.size() != 2) {
+    throw ToolError(place +
+                    ": 'data_offsets' is missing or not [BEGIN, END] of non-negative "
+                    "integers");
   }
-  entry.begin = to_offset((*offsets)[0], place + ": data_offsets BEGIN");
-  entry.end = to_offset((*offsets)[1], place + ": data_offsets END");
+  entry.begin = offsets.numbers[0];
+  entry.end = offsets.numbers[1];
   if (entry.end < entry.begin) throw ToolError(place + ": data_offsets END is before BEGIN");
 
   const std::optional<int64_t> count = checked_element_count(entry.shape);
@@ -121,13 +82,11 @@ Entry parse_entry(const std::string& name, const json& info, const std::string& 
   return entry;
 }
 
-void check_metadata(const json& metadata, const std::string& where) {
-  if (!metadata.is_object()) throw ToolError(where + ": __metadata__ is not an object");
-  for (const auto& item : metadata.items()) {
-    if (!item.value().is_string()) {
-      throw ToolError(where + ": __metadata__ value '" + printable(item.key()) +
-                      "' is not a string");
-    }
+void check_metadata(const SafetensorsHeader& header, const std::string& where) {
+  if (!header.metadata_is_object) throw ToolError(where + ": __metadata__ is not an object");
+  if (header.metadata_non_string) {
+    throw ToolError(where + ": __metadata__ value '" + printable(*header.metadata_non_string) +
+                    "' is not a string");
   }
 }
 
@@ -153,17 +112,20 @@ TensorMap read_safetensors(const std::vector<uint8_t>& bytes, const std::string&
   if (header_size == 0 || header_begin[0] != '{') {
     throw ToolError(where + ": header does not start with '{'");
   }
-  const json header = parse_header(header_begin, header_begin + header_size, where);
-  if (!header.is_object()) throw ToolError(where + ": header is not a JSON object");
+  const SafetensorsHeader header =
+      parse_safetensors_header(header_begin, header_begin + header_size, where);
 
+  // In name order, __metadata__ in its place, so the first defect named is the same every time.
   std::vector<Entry> entries;
-  for (const auto& item : header.items()) {
-    if (item.key() == "__metadata__") {
-      check_metadata(item.value(), where);
-      continue;
+  bool metadata_checked = !header.has_metadata;
+  for (const HeaderEntry& info : header.entries) {
+    if (!metadata_checked && info.name > "__metadata__") {
+      check_metadata(header, where);
+      metadata_checked = true;
     }
-    entries.push_back(parse_entry(item.key(), item.value(), where));
+    entries.push_back(parse_entry(info, where));
   }
+  if (!metadata_checked) check_metadata(header, where);
 
   // Tensors must tile the buffer: in offset order, first BEGIN 0, each BEGIN = previous END.
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
@@ -185,6 +147,12 @@ TensorMap read_safetensors(const std::vector<uint8_t>& bytes, const std::string&
                     " bytes of a " + std::to_string(buffer_size) + "-byte data buffer" +
                     (expected_begin < buffer_size ? " (trailing bytes)" : " (file is truncated)"));
   }
+
+  // Every element becomes a double: their total is bounded before any is decoded.
+  ElementBudget budget(where);
+  for (const Entry& entry : entries)
+    budget.add(static_cast<int64_t>((entry.end - entry.begin) / element_size(entry.type) *
+                                    element_parts(entry.type)));
 
   const uint8_t* buffer = bytes.data() + 8 + header_size;
   TensorMap tensors;

@@ -5,6 +5,7 @@
 
 #include "tools/common/printable_text.h"
 #include "tools/common/tool_error.h"
+#include "tools/export/checkpoint/checkpoint_limits.h"
 #include "tools/export/checkpoint/element_type.h"
 #include "tools/export/checkpoint/module_state_dict.h"
 #include "tools/export/checkpoint/pickle_machine.h"
@@ -185,6 +186,12 @@ struct Entry {
   std::string what;  // "state dict" or "module <class>"
 };
 
+// Names are checked before detection scans them, and the tensor count before any is built.
+void check_entry_bounds(const Entry& e, const std::string& where) {
+  check_tensor_count(e.tensors.size(), where);
+  for (const auto& [key, ref] : e.tensors) check_tensor_name(key, where);
+}
+
 Entry open_entry(const PickleValue& value, const std::string& where) {
   Entry e;
   if (is_module_object(value)) {
@@ -192,6 +199,7 @@ Entry open_entry(const PickleValue& value, const std::string& where) {
     e.tensors = std::move(walked.tensors);
     e.modules = std::move(walked.modules);
     e.what = "whole module (" + pickle_class_name(value) + ")";
+    check_entry_bounds(e, where);
     return e;
   }
   for (const auto& [key, v] : value.dict->entries) {
@@ -206,6 +214,7 @@ Entry open_entry(const PickleValue& value, const std::string& where) {
     e.tensors.emplace_back(key->text, v->tensor.get());
   }
   e.what = "state dict";
+  check_entry_bounds(e, where);
   return e;
 }
 
@@ -305,6 +314,18 @@ TorchCheckpoint read_torch_checkpoint(const std::vector<uint8_t>& bytes,
     throw ToolError(display_name + ": data.pkl top level has type " + pickle_kind_name(root.kind) +
                     ", expected a state dict (a dict of tensors), a dict holding one, or a "
                     "whole module: save model.state_dict()");
+  }
+  // Views may repeat one stored element many times, so the elements about to be densified are
+  // added up first: the file's size bounds nothing here.
+  ElementBudget budget(display_name);
+  for (const auto& [key, ref] : entry.tensors) {
+    if (ref->size.size() > kMaxTensorRank)
+      throw ToolError(display_name + ": tensor '" + printable(key) + "' has " +
+                      std::to_string(ref->size.size()) + " dimensions; the limit is " +
+                      std::to_string(kMaxTensorRank));
+    const std::optional<int64_t> count = checked_element_count(ref->size);
+    if (count)  // else build() refuses the tensor itself
+      budget.add(*count * static_cast<int64_t>(element_parts(ref->storage->storage->type)));
   }
   TensorBuilder builder(zip);
   for (const auto& [key, ref] : entry.tensors) out.tensors.emplace(key, builder.build(key, *ref));
