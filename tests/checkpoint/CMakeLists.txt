@@ -64,6 +64,8 @@ if(TARGET flipnet-export)
     "the tensors hold more than 33554432 elements together.*the limit is 33554432")
   checkpoint_bounded(safetensors_header_nested_20m_deep_is_refused safetensors_deep_20m
     "header nests deeper than 16 objects and arrays.*the limit is 16")
+  checkpoint_bounded(safetensors_metadata_above_4096_keys_is_refused safetensors_metadata_5m_keys
+    "header object '__metadata__' has more than 4096 keys.*the limit is 4096")
   checkpoint_bounded(safetensors_shape_above_64_dimensions_is_refused safetensors_long_shape
     "tensor 't': 'shape' has more than 64 dimensions.*the limit is 64")
 

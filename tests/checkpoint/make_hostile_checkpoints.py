@@ -205,6 +205,12 @@ def safetensors_deep(path, depth):
     write_safetensors(path, '{"__metadata__":' + "[" * depth + "]" * depth + "}")
 
 
+def safetensors_metadata_keys(path, count):
+    """__metadata__ with `count` keys."""
+    write_safetensors(path, '{"__metadata__":{' + ",".join('"k%d":""' % i for i in range(count)) +
+                      "}}")
+
+
 def safetensors_long_shape(path, rank):
     """One tensor whose shape lists `rank` dimensions of 1."""
     write_safetensors(path, '{"t":{"dtype":"F32","shape":[' + ",".join(["1"] * rank) +
@@ -263,6 +269,7 @@ CASES = {
     "safetensors_70k_entries": lambda p: safetensors_many_entries(p, 70_000),
     "safetensors_wide_u8": lambda p: safetensors_wide_u8(p, 4, 1 << 24),
     "safetensors_deep_20m": lambda p: safetensors_deep(p, 20_000_000),
+    "safetensors_metadata_5m_keys": lambda p: safetensors_metadata_keys(p, 5_000_000),
     "safetensors_long_shape": lambda p: safetensors_long_shape(p, 10_000_000),
     "gops_huge_obsv_dim": gops_huge_obsv_dim,
     "gops_deep_config_20m": lambda p: gops_deep_config(p, 20_000_000),

@@ -168,6 +168,37 @@ TEST_CASE("GOPS: with both kinds the plain highest is read and the _opt file is 
              Contains("read apprfunc_2000.pkl (named by --iteration-file)"));
 }
 
+std::vector<uint8_t> bytes_of(const std::string& text) {
+  return std::vector<uint8_t>(text.begin(), text.end());
+}
+
+TEST_CASE("GOPS: config nesting is counted outside strings only, up to 32") {
+  // Brackets and escaped quotes inside strings are text, not nesting.
+  const std::string brackets(40, '[');
+  const GopsConfig c =
+      parse_gops_config(bytes_of(config_with(R"("env_id": "\")" + brackets + R"(\"{{", "x": )" +
+                                             std::string(31, '[') + std::string(31, ']'))),
+                        "config.json");
+  CHECK(c.obs_dim == 3);
+  CHECK_THROWS_WITH(parse_gops_config(bytes_of(config_with(R"("x": )" + std::string(32, '[') +
+                                                           std::string(32, ']'))),
+                                      "config.json"),
+                    Contains("config.json: JSON nests deeper than 32 arrays and objects") &&
+                        Contains("the limit is 32"));
+}
+
+TEST_CASE("GOPS: obsv_dim and action_dim above 65536 are refused before anything is sized") {
+  for (const char* key : {"obsv_dim", "action_dim"}) {
+    std::string config = config_with(R"("obs_scale": 1.0)");
+    const std::string field = std::string("\"") + key + "\": ";
+    const size_t at = config.find(field) + field.size();
+    config.replace(at, config.find_first_of(",}", at) - at, "65537");
+    CHECK_THROWS_WITH(
+        parse_gops_config(bytes_of(config), "config.json"),
+        Contains(std::string("key '") + key + "' is 65537") && Contains("the limit is 65536"));
+  }
+}
+
 TEST_CASE("GOPS: wrong JSON types name the key and the expected type") {
   struct Case {
     std::string config;

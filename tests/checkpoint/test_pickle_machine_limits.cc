@@ -48,6 +48,18 @@ TEST_CASE("pickle: memo, marks and containers") {
   const PickleTree dict = run("\x80\x02}(K\x01K\x02K\x01K\x03u."s);
   REQUIRE(dict.root().dict->entries.size() == 1);
   CHECK(dict.root().dict->entries[0].second->integer == 3);
+  // Keys compare as Python's do: True == 1, "1" != 1, two str nodes of one text are one key.
+  const PickleTree key_tree =
+      run("\x80\x02}(K\x01K\x02\x88K\x03\x8c\x01"
+          "1K\x04\x8c\x02"
+          "abK\x05\x8c\x02"
+          "abK\x06NK\x07NK\x08u."s);
+  const PickleValue& keys = key_tree.root();
+  REQUIRE(keys.dict->entries.size() == 4);
+  CHECK(keys.dict->entries[0].second->integer == 3);
+  CHECK(keys.dict->entries[1].first->text == "1");
+  CHECK(keys.dict->entries[2].second->integer == 6);
+  CHECK(keys.dict->entries[3].second->integer == 8);
   // A list that contains itself is harmless: nodes are owned by the arena, not by each other.
   const PickleTree cycle =
       run("\x80\x02]q\x00h\x00"

@@ -68,6 +68,15 @@ class HeaderReader final : public nlohmann::json_sax<json> {
 
   bool key(string_t& name) override {
     Frame& frame = frames_.back();
+    // Inside an ignored value a repeat changes nothing read, so only meaningful keys are kept.
+    if (frame.role == Role::kSkipped) return true;
+    if (frame.role != Role::kTop && frame.keys.size() == kMaxHeaderObjectKeys) {
+      throw ToolError(
+          where_ + ": header object '" +
+          printable(frame.role == Role::kMetadata ? "__metadata__" : current_entry().name) +
+          "' has more than " + std::to_string(kMaxHeaderObjectKeys) + " keys; the limit is " +
+          std::to_string(kMaxHeaderObjectKeys));
+    }
     if (!frame.keys.insert(name).second)
       throw ToolError(where_ + ": header has the key '" + printable(name) + "' twice");
     frame.field = nullptr;

@@ -15,6 +15,10 @@ namespace flipnet::tools {
 // room for fields a future writer may add to an entry.
 inline constexpr size_t kMaxSafetensorsHeaderDepth = 16;
 
+// Keys of one entry or of __metadata__, each kept to catch a repeat: an entry has 3, the metadata
+// writers store (format, a few training notes) under ten.
+inline constexpr size_t kMaxHeaderObjectKeys = 4096;
+
 // One JSON value of an entry's field as the header spelled it, checked later by the reader.
 struct HeaderField {
   bool present = false;
@@ -39,8 +43,10 @@ struct SafetensorsHeader {
 };
 
 // Parses [first, last), which starts with '{'. Throws ToolError "WHERE: ..." for invalid JSON, a
-// key repeated in one object, more than kMaxCheckpointTensors entries, a shape of more than
-// kMaxTensorRank dimensions, or nesting beyond kMaxSafetensorsHeaderDepth.
+// key repeated in the header, an entry or __metadata__ (inside values that are ignored repeats
+// are not looked for), more than kMaxHeaderObjectKeys keys in an entry or __metadata__, more than
+// kMaxCheckpointTensors entries, a shape of more than kMaxTensorRank dimensions, or nesting beyond
+// kMaxSafetensorsHeaderDepth.
 SafetensorsHeader parse_safetensors_header(const char* first, const char* last,
                                            const std::string& where);
 
