@@ -25,8 +25,10 @@ constexpr size_t kMaxChainPrefixes = 64;
 
 // Keys used by all candidate layouts together, per tensor. A key belongs to at most 3 in every
 // supported layout (a GOPS LipsNet's pi.mlp.{2j} is also a plain MLP's); nested numbered
-// prefixes ("0.0.0.weight") could put one key in every candidate.
+// prefixes ("0.0.0.weight") could put one key in every candidate. The slack keeps a state dict of
+// a few tensors far from the bound.
 constexpr size_t kMaxCandidateUsesPerTensor = 4;
+constexpr size_t kCandidateUsesSlack = 64;
 
 // Every P (empty or ending in '.') such that P + "<digits>." + weight exists, in one pass over
 // the keys: each key is asked once per '.'-separated segment.
@@ -54,7 +56,8 @@ std::set<std::string> chain_prefixes(const TensorMap& t) {
 // before they are copied.
 class CandidateBudget {
  public:
-  explicit CandidateBudget(size_t tensors) : limit_(kMaxCandidateUsesPerTensor * tensors + 64) {}
+  explicit CandidateBudget(size_t tensors)
+      : limit_(kMaxCandidateUsesPerTensor * tensors + kCandidateUsesSlack) {}
   void take(size_t keys) {
     used_ += keys;
     if (used_ > limit_)
