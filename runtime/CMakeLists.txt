@@ -9,6 +9,7 @@ add_library(flipnet_runtime STATIC
   crc32.cc
   blob_view.cc
   model.cc
+  self_test_budget.cc
   activation.cc
   dense_layer.cc
   packed_layer.cc
@@ -41,6 +42,7 @@ target_sources(flipnet_runtime PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURC
   packed_mlp.h
   policy.h
   real_fft.h
+  self_test_budget.h
   span.h
   spectral_window.h
   status.h

@@ -17,7 +17,9 @@ constexpr uint32_t kByteOrderMark = 0x0A0B0C0Du;
 constexpr uint32_t kAlignment = 16;
 // Callers must hand the blob at an address aligned to this.
 constexpr uint32_t kBlobAlignment = 16;
-constexpr uint32_t kMaxLayers = 16;  // per network (policy or K)
+// Layers per network (policy or K): the deepest real ones have 3 (GOPS runs, humanoid 348-256-
+// 256-17); the runtime's fixed-size layer tables hold 16.
+constexpr uint32_t kMaxLayers = 16;
 // No model uses more tensors than this (2 per layer of two networks, plus the singletons); the
 // cap keeps a hostile directory from making validation quadratic in a huge count.
 constexpr uint32_t kMaxTensors = 4 * kMaxLayers + 16;

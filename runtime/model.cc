@@ -3,11 +3,14 @@
 #include <cmath>
 
 #include "runtime/activation.h"
+#include "runtime/self_test_budget.h"
 
 namespace flipnet {
 namespace {
 
 using blob::TensorRole;
+// Widths and windows the Policy's arena and loops are sized for; the exporter's own limits
+// (tools/export/model_limits.h) sit at or below them.
 constexpr uint32_t kMaxDimension = 65536;
 constexpr uint32_t kMaxWindow = 4096;
 
@@ -164,6 +167,8 @@ Status take_self_test(const BlobView& view, TensorClaims* claims, Model* m) {
     return Status::Error(ErrorCode::kShapeMismatch, "self-test output");
   if (!finite_positive(m->self_test_tolerance))
     return Status::Error(ErrorCode::kBadArgument, "self-test tolerance");
+  // The layers are taken by now, so the step's cost is known before any row runs.
+  FLIPNET_RETURN_IF_ERROR(check_self_test_budget(*m, m->self_test_input.rows));
   claims->claim_extra();
   claims->claim_extra();
   return Status::Ok();

@@ -68,6 +68,8 @@ const char* error_message(ErrorCode code) {
       return "blob carries no self-test vector";
     case ErrorCode::kSelfTestFailed:
       return "self-test failed: result differs from the exporter's";
+    case ErrorCode::kSelfTestTooLong:
+      return "self-test is larger than the runtime runs at load";
     case ErrorCode::kFftUnsupported:
       return "FFT length not supported";
     case ErrorCode::kBadCanId:
@@ -115,7 +117,11 @@ const char* error_message(ErrorCode code) {
 const char* format_status(const Status& status, char* buffer, size_t buffer_size) {
   if (buffer == nullptr || buffer_size == 0) return "";
   const char* where = status.where != nullptr ? status.where : "";
-  if (status.has_index) {
+  if (status.over_limit) {
+    std::snprintf(buffer, buffer_size, "%s (%s %llu; the limit is %llu)",
+                  error_message(status.code), where, static_cast<unsigned long long>(status.value),
+                  static_cast<unsigned long long>(status.limit));
+  } else if (status.has_index) {
     std::snprintf(buffer, buffer_size, "%s (%s #%u)", error_message(status.code), where,
                   static_cast<unsigned>(status.index));
   } else if (where[0] != '\0') {

@@ -42,6 +42,7 @@ enum class ErrorCode : uint16_t {
   kNonFiniteOutput,
   kSelfTestMissing,
   kSelfTestFailed,
+  kSelfTestTooLong,
   kFftUnsupported,
   // CAN signals and AUTOSAR E2E (runtime/can/).
   kBadCanId,
@@ -75,6 +76,10 @@ struct Status {
   const char* where = "";  // static text, e.g. "tensor directory"
   uint32_t index = 0;      // which entry `where` refers to, when has_index
   bool has_index = false;
+  // A bound the input went over: `where` names the quantity, `value` is its size.
+  bool over_limit = false;
+  uint64_t value = 0;
+  uint64_t limit = 0;
 
   constexpr bool ok() const { return code == ErrorCode::kOk; }
 
@@ -83,9 +88,13 @@ struct Status {
   static constexpr Status Error(ErrorCode c, const char* w, uint32_t i) {
     return Status{c, w, i, true};
   }
+  static constexpr Status OverLimit(ErrorCode c, const char* what, uint64_t value, uint64_t limit) {
+    return Status{c, what, 0, false, true, value, limit};
+  }
 };
 
-// Writes "message (where #index)" into buffer (always NUL-terminated); returns buffer.
+// Writes "message (where #index)", or "message (where VALUE; the limit is LIMIT)" for a bound,
+// into buffer (always NUL-terminated); returns buffer.
 const char* format_status(const Status& status, char* buffer, size_t buffer_size);
 
 // Propagates a non-ok Status to the caller, the runtime's replacement for exceptions.
