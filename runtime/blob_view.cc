@@ -169,6 +169,7 @@ Status BlobView::open(ByteSpan bytes, BlobView* out) {
   if (const auto* io = found[static_cast<uint32_t>(blob::SectionKind::kIo)]) {
     out->io_ = ByteSpan(bytes.data + io->offset, io->bytes);  // prepare_io_binding checks it
     out->io_count_ = io->count;
+    out->has_io_ = true;
   }
   if (const auto* meta = found[0]) {
     out->metadata_ =

@@ -36,9 +36,11 @@ class BlobView {
   Span<const char> metadata() const { return metadata_; }
   ByteSpan bytes() const { return bytes_; }
   // The CAN binding section (kIo) as bytes, empty if the blob has none; runtime/can/io_binding.h
-  // validates and reads it. io_count() is its section record's count field.
+  // validates and reads it. io_count() is its section record's count field. has_io_section()
+  // tells a present but empty section from none: every loader validates a present one.
   ByteSpan io_section() const { return io_; }
   uint32_t io_count() const { return io_count_; }
+  bool has_io_section() const { return has_io_; }
 
  private:
   ByteSpan bytes_;
@@ -51,6 +53,7 @@ class BlobView {
   Span<const char> metadata_;
   ByteSpan io_;
   uint32_t io_count_ = 0;
+  bool has_io_ = false;
 };
 
 }  // namespace flipnet

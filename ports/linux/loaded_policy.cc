@@ -9,13 +9,54 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "runtime/blob_format.h"
+
 namespace flipnet::linux_port {
 namespace {
 
 constexpr size_t kAlignment = 16;
-constexpr size_t kMaxFileBytes = 0xFFFFFFFFu;  // blobs index with u32 offsets
 
-// Reads the whole regular file at `path` into fresh 16-byte aligned memory (*data, to free).
+// Reads up to `bytes` into `out`, retrying short reads; *got is what was read before end of file.
+bool read_up_to(int fd, uint8_t* out, size_t bytes, size_t* got) {
+  *got = 0;
+  while (*got < bytes) {
+    const ssize_t n = ::read(fd, out + *got, bytes - *got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) return true;
+    *got += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// The header's word on the file, before anything past it is read: a blob by its magic, of the
+// size the header declares, and no larger than kMaxBlobFileBytes. A header too short to say is
+// left to BlobView::open, which names the truncation.
+bool check_header(const char* path, const blob::Header& header, size_t header_bytes,
+                  uint64_t file_bytes, char* error, size_t error_size) {
+  if (header_bytes < sizeof header.magic ||
+      std::memcmp(header.magic, blob::kMagic, sizeof header.magic) != 0) {
+    std::snprintf(error, error_size, "%s: not a FlipNet blob (bad magic in the header)", path);
+    return false;
+  }
+  if (header_bytes == sizeof header && header.byte_order_mark == blob::kByteOrderMark &&
+      header.blob_bytes != file_bytes) {
+    std::snprintf(error, error_size,
+                  "%s: the header declares a %u-byte blob, but the file has %llu bytes", path,
+                  static_cast<unsigned>(header.blob_bytes),
+                  static_cast<unsigned long long>(file_bytes));
+    return false;
+  }
+  if (file_bytes > kMaxBlobFileBytes) {
+    std::snprintf(error, error_size, "%s: blob file size %llu bytes; the limit is %zu", path,
+                  static_cast<unsigned long long>(file_bytes), kMaxBlobFileBytes);
+    return false;
+  }
+  return true;
+}
+
+// Reads the regular file at `path` into fresh 16-byte aligned memory (*data, to free): its header
+// first, the rest once check_header accepts it.
 bool read_aligned(const char* path, uint8_t** data, size_t* size, char* error, size_t error_size) {
   const int fd = ::open(path, O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
@@ -28,12 +69,22 @@ bool read_aligned(const char* path, uint8_t** data, size_t* size, char* error, s
     ::close(fd);
     return false;
   }
-  const size_t bytes = static_cast<size_t>(info.st_size);
-  if (bytes > kMaxFileBytes) {
-    std::snprintf(error, error_size, "%s: file too large (%zu bytes)", path, bytes);
+  const auto file_bytes = static_cast<uint64_t>(info.st_size);
+  blob::Header header{};
+  const size_t header_bytes = file_bytes < sizeof header ? file_bytes : sizeof header;
+  size_t got = 0;
+  bool read = read_up_to(fd, reinterpret_cast<uint8_t*>(&header), header_bytes, &got);
+  if (!read || got != header_bytes) {
+    std::snprintf(error, error_size, "%s: read failed: %s", path,
+                  read ? "file shrank while reading" : std::strerror(errno));
     ::close(fd);
     return false;
   }
+  if (!check_header(path, header, header_bytes, file_bytes, error, error_size)) {
+    ::close(fd);
+    return false;
+  }
+  const auto bytes = static_cast<size_t>(file_bytes);
   const size_t rounded = (bytes + kAlignment - 1) / kAlignment * kAlignment;
   *data =
       static_cast<uint8_t*>(std::aligned_alloc(kAlignment, rounded == 0 ? kAlignment : rounded));
@@ -42,17 +93,14 @@ bool read_aligned(const char* path, uint8_t** data, size_t* size, char* error, s
     ::close(fd);
     return false;
   }
-  size_t done = 0;
-  while (done < bytes) {
-    const ssize_t got = ::read(fd, *data + done, bytes - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) {
-      std::snprintf(error, error_size, "%s: read failed: %s", path,
-                    got < 0 ? std::strerror(errno) : "file shrank while reading");
-      ::close(fd);
-      return false;
-    }
-    done += static_cast<size_t>(got);
+  std::memcpy(*data, &header, header_bytes);
+  const size_t rest = bytes - header_bytes;
+  read = read_up_to(fd, *data + header_bytes, rest, &got);
+  if (!read || got != rest) {
+    std::snprintf(error, error_size, "%s: read failed: %s", path,
+                  read ? "file shrank while reading" : std::strerror(errno));
+    ::close(fd);
+    return false;
   }
   ::close(fd);
   *size = bytes;
@@ -94,6 +142,14 @@ bool LoadedPolicy::open_as(const char* name, ByteSpan bytes, bool self_test, cha
   if (!status.ok()) {
     std::snprintf(error, error_size, "%s: %s", name, format_status(status, reason, sizeof reason));
     return false;
+  }
+  if (view_.has_io_section()) {
+    status = can::prepare_io_binding(view_, model_, &io_binding_);
+    if (!status.ok()) {
+      std::snprintf(error, error_size, "%s: I/O section (CAN binding): %s", name,
+                    format_status(status, reason, sizeof reason));
+      return false;
+    }
   }
   arena_size_ = Policy::arena_bytes(model_);
   if (arena_size_ == 0) {

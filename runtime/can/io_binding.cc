@@ -198,7 +198,7 @@ Status prepare_io_binding(const BlobView& view, const Model& model, IoBinding* o
   if (out == nullptr) return Status::Error(ErrorCode::kBadArgument, "prepare_io_binding output");
   *out = IoBinding();
   const ByteSpan io = view.io_section();
-  if (io.empty()) return Status::Error(ErrorCode::kSectionMissing, "I/O section");
+  if (!view.has_io_section()) return Status::Error(ErrorCode::kSectionMissing, "I/O section");
   if (io.size < sizeof(blob::IoHeader) || view.io_count() != 1)
     return Status::Error(ErrorCode::kSizeMismatch, "I/O section");
   IoBinding b;

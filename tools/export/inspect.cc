@@ -206,7 +206,7 @@ InspectReport inspect_blob(const std::vector<uint8_t>& bytes, const std::string&
   o << "\n";
   Model model;
   can::IoBinding binding;
-  if (!view.io_section().empty() && prepare_model(view, &model).ok() &&
+  if (view.has_io_section() && prepare_model(view, &model).ok() &&
       can::prepare_io_binding(view, model, &binding).ok())
     describe_binding(o, binding);
   describe_container(o, view);

@@ -32,7 +32,7 @@ RuntimeCheck check_with_runtime(const uint8_t* data, size_t size) {
   Model model;
   check.prepare = prepare_model(view, &model);
   if (!check.prepare.ok()) return check;
-  if (!view.io_section().empty()) {
+  if (view.has_io_section()) {
     can::IoBinding binding;
     check.binding = can::prepare_io_binding(view, model, &binding);
   }
