@@ -15,9 +15,11 @@ add_executable(test_export
   test_blob_writer_layout_crc_and_reproducibility.cc
   test_c_array_header.cc
   test_detection_finds_each_arch_prefix_and_norm.cc
+  test_fft_matches_direct_dft.cc
   test_gops_config_is_checked_against_weights.cc
   test_gops_fixtures_export.cc
   test_inconsistent_flags_are_errors.cc
+  test_model_limits_refuse_by_name.cc
   test_reference_policy_follows_semantics.cc
   test_runtime_follows_reference_on_exported_blobs.cc
   test_self_test_vector.cc
@@ -243,3 +245,5 @@ export_cli_error("bind_obs_without_dbc" EXPECT "--obs binds CAN signals: it need
   ARGS mlp.safetensors -o x.flip --activation relu ${good_obs} NEEDS cli_checkpoints)
 export_cli_error("bind_dbc_without_act" EXPECT "--dbc needs both --obs and --act"
   ARGS mlp.safetensors -o x.flip ${bind} ${good_obs} NEEDS cli_checkpoints)
+
+include(bounded_models.cmake)

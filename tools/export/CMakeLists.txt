@@ -14,6 +14,7 @@ add_library(flipnet_export STATIC
   dft.cc
   export_options.cc
   exporter.cc
+  fft.cc
   flipnet_filter.cc
   gops_settings.cc
   inspect.cc
@@ -21,7 +22,9 @@ add_library(flipnet_export STATIC
   io_plan.cc
   key_layout.cc
   model_detection.cc
+  model_limits.cc
   number_format.cc
+  ortho_transforms.cc
   output_map.cc
   reference_policy.cc
   runtime_check.cc

@@ -9,6 +9,7 @@
 #include "tools/export/flipnet_filter.h"
 #include "tools/export/gops_settings.h"
 #include "tools/export/key_layout.h"
+#include "tools/export/model_limits.h"
 #include "tools/export/number_format.h"
 #include "tools/export/output_map.h"
 #include "tools/export/stochastic_head.h"
@@ -322,6 +323,7 @@ ModelSpec build_model_spec(const CheckpointSource& source, const ExportOptions& 
   spec.obs_dim = spec.policy.front().inputs;
   spec.action_dim = spec.policy.back().outputs;
   check_dimensions(spec);
+  check_model_limits(spec);
   set_observation_scale(b, &spec);
   settle_output_map(source.tensors, layout, b.gops, o, &spec, warnings);
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "tools/export/activation_math.h"
-#include "tools/export/dft.h"
+#include "tools/export/ortho_transforms.h"
 
 namespace flipnet::tools {
 namespace {
@@ -69,11 +69,7 @@ MlpResult reference_mlp(const std::vector<DenseSpec>& layers, const std::vector<
                         bool with_jacobian) {
   std::vector<double> a = x;
   const size_t n = x.size();
-  std::vector<double> jac;  // rows(a) x n: d a / d x
-  if (with_jacobian) {
-    jac.assign(n * n, 0.0);
-    for (size_t i = 0; i < n; ++i) jac[i * n + i] = 1.0;
-  }
+  std::vector<double> jac;  // rows(a) x n: d a / d x; empty for the identity before layer 0
   for (const DenseSpec& layer : layers) {
     std::vector<double> z(layer.outputs), next(layer.outputs);
     for (uint32_t r = 0; r < layer.outputs; ++r) {
@@ -84,15 +80,21 @@ MlpResult reference_mlp(const std::vector<DenseSpec>& layers, const std::vector<
       next[r] = activate(layer.activation, sum);
     }
     if (with_jacobian) {
+      // Row by row, with the inner loop along the contiguous rows of jac.
       std::vector<double> j(size_t{layer.outputs} * n, 0.0);
       for (uint32_t r = 0; r < layer.outputs; ++r) {
-        const double slope = activation_derivative(layer.activation, z[r]);
-        for (size_t k = 0; k < n; ++k) {
-          double sum = 0.0;
-          for (uint32_t c = 0; c < layer.inputs; ++c)
-            sum += layer.weight[size_t{r} * layer.inputs + c] * jac[size_t{c} * n + k];
-          j[size_t{r} * n + k] = slope * sum;
+        double* out = &j[size_t{r} * n];
+        const double* w = &layer.weight[size_t{r} * layer.inputs];
+        if (jac.empty()) {
+          for (size_t k = 0; k < n; ++k) out[k] = w[k];
+        } else {
+          for (uint32_t c = 0; c < layer.inputs; ++c) {
+            const double* in = &jac[size_t{c} * n];
+            for (size_t k = 0; k < n; ++k) out[k] += w[c] * in[k];
+          }
         }
+        const double slope = activation_derivative(layer.activation, z[r]);
+        for (size_t k = 0; k < n; ++k) out[k] *= slope;
       }
       jac = std::move(j);
     }
@@ -146,9 +148,13 @@ std::vector<double> ReferencePolicy::window() const {
   return w;
 }
 
+void ReferencePolicy::observe(const std::vector<double>& observation) {
+  inputs_.push_back(reference_network_input(*spec_, observation));
+}
+
 std::vector<double> ReferencePolicy::step(const std::vector<double>& observation) {
   const ModelSpec& s = *spec_;
-  inputs_.push_back(reference_network_input(s, observation));
+  observe(observation);
   const std::vector<double> features =
       s.filter == blob::FilterKind::kNone ? inputs_.back() : reference_filter(s, window());
   head_ = reference_head(s, features);

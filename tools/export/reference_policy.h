@@ -1,9 +1,9 @@
 // A plain double-precision streaming implementation of docs/policy-semantics.md, independent of
 // the runtime: it keeps every network input since reset, builds the whole window each step,
 // runs the norm as trained (not folded), the FULL 2-D rfft2/irfft2 (or 1-D rfft/irfft) with
-// norm='ortho' by direct DFT sums on the trained kernel K (not G or taps), the MLP, LipsNet's
-// Jacobian by forward-mode products, and the output map. It gives the blob's self-test vector and
-// is what the tests check the exporter's derived tensors against.
+// norm='ortho' (double FFTs, ortho_transforms.h) on the trained kernel K (not G or taps), the MLP,
+// LipsNet's Jacobian by forward-mode products, and the output map. It gives the blob's self-test
+// vector and is what the tests check the exporter's derived tensors against.
 #pragma once
 
 #include <vector>
@@ -17,6 +17,9 @@ class ReferencePolicy {
   explicit ReferencePolicy(const ModelSpec& spec) : spec_(&spec) {}
 
   void reset() { inputs_.clear(); }
+  // Takes an observation into the history without computing its action: the network has no
+  // state besides the window, so the actions of later steps are the same.
+  void observe(const std::vector<double>& observation);
   // Raw observation (obs_dim values) -> action (action_dim values).
   std::vector<double> step(const std::vector<double>& observation);
   // The window (obs_len x obs_dim, row-major, before the norm) of the last step; with

@@ -49,7 +49,7 @@ bool saturated(const ModelSpec& spec, const std::vector<double>& head,
 
 SelfTestVector draw(const ModelSpec& spec, double amplitude, bool* is_saturated) {
   SelfTestVector v;
-  v.steps = spec.obs_len + 3;
+  v.steps = self_test_rows(spec);
   SplitMix64 rng(kSeed);
   ReferencePolicy policy(spec);
   std::vector<double> action;
@@ -64,7 +64,12 @@ SelfTestVector draw(const ModelSpec& spec, double amplitude, bool* is_saturated)
       o[i] = static_cast<double>(static_cast<float>(raw));
     }
     v.inputs.insert(v.inputs.end(), o.begin(), o.end());
-    action = policy.step(o);
+    // Only the last action is stored: the earlier steps only fill the window.
+    if (s + 1 < v.steps) {
+      policy.observe(o);
+    } else {
+      action = policy.step(o);
+    }
   }
   for (size_t i = 0; i < action.size(); ++i) {
     if (!std::isfinite(action[i]) || std::fabs(action[i]) > 3.4e38)
@@ -77,6 +82,10 @@ SelfTestVector draw(const ModelSpec& spec, double amplitude, bool* is_saturated)
 }
 
 }  // namespace
+
+uint32_t self_test_rows(const ModelSpec& spec) {
+  return spec.obs_len + kSelfTestRowsPastWindow;
+}
 
 SelfTestVector make_self_test(const ModelSpec& spec) {
   bool is_saturated = false;
