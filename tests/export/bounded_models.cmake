@@ -10,23 +10,23 @@ set(hostile ${CMAKE_CURRENT_SOURCE_DIR}/make_hostile_models.py)
 set(replay $<TARGET_FILE:flipnet-replay>)
 
 # A checkpoint: exported (in linear time), or refused by the exporter's limit.
-flipnet_add_bounded_test(NAME export.bounded.obs_len_4096_exports_in_time
+flipnet_add_bounded_test(NAME export_bounded.obs_len_4096_exports_in_time
   GENERATOR ${hostile} CASE flipnet_obs_len_4096 INPUT policy.safetensors EXPECT_SUCCESS
   OUTPUTS model.flip
   COMMAND ${exporter} @INPUT@ -o @WORK@/model.flip --activation gelu --window-order oldest-first
     --window-pad first)
-flipnet_add_bounded_test(NAME export.bounded.obs_len_4097_refused_by_the_obs_len_limit
+flipnet_add_bounded_test(NAME export_bounded.obs_len_4097_refused_by_the_obs_len_limit
   GENERATOR ${hostile} CASE flipnet_obs_len_4097 INPUT policy.safetensors
   EXPECT_ERROR "obs_len 4097. the limit is 4096"
   COMMAND ${exporter} @INPUT@ -o @WORK@/model.flip --activation gelu)
 
 # A blob, through the ECU loader as flipnet-replay runs it, and through --inspect.
 function(bounded_blob name case expect_replay expect_inspect)
-  flipnet_add_bounded_test(NAME export.bounded.${name}_refused_by_replay
+  flipnet_add_bounded_test(NAME export_bounded.${name}_refused_by_replay
     GENERATOR ${hostile} CASE ${case} INPUT model.flip EXPECT_ERROR "${expect_replay}"
     COMMAND ${replay} @INPUT@ -i @INPUT@ -o @WORK@/actions.csv)
   if(expect_inspect)
-    flipnet_add_bounded_test(NAME export.bounded.${name}_refused_by_inspect
+    flipnet_add_bounded_test(NAME export_bounded.${name}_refused_by_inspect
       GENERATOR ${hostile} CASE ${case} INPUT model.flip EXPECT_ERROR "${expect_inspect}"
       COMMAND ${exporter} --inspect @INPUT@)
   endif()
