@@ -1,6 +1,7 @@
 // The statements that add to a message or a signal defined earlier: CM_, VAL_TABLE_ and VAL_,
 // SIG_VALTYPE_ and SG_MUL_VAL_. Each parser starts at its keyword and consumes the statement.
 
+#include "tools/dbc/dbc_error.h"
 #include "tools/dbc/dbc_numbers.h"
 #include "tools/dbc/dbc_parse_state.h"
 
@@ -16,14 +17,11 @@ void parse_comment(DbcParseState& state) {
   } else if (cursor.accept_word("BU_")) {
     const std::string node = cursor.expect_name("the node name");
     const std::string text = cursor.expect_string("the comment");
-    bool found = false;
-    for (DbcNode& candidate : state.db.nodes) {
-      if (candidate.name == node) {
-        candidate.comment = text;
-        found = true;
-      }
-    }
-    if (!found) state.warn(line, "CM_ for node '" + node + "', which BU_ does not list; ignored");
+    const auto found = state.node_by_name.find(node);
+    if (found != state.node_by_name.end())
+      state.db.nodes[found->second].comment = text;
+    else
+      state.warn(line, "CM_ for node '" + node + "', which BU_ does not list; ignored");
   } else if (cursor.accept_word("BO_")) {
     const uint64_t dbc_id = cursor.expect_unsigned("the message id", UINT32_MAX);
     const std::string text = cursor.expect_string("the comment");
@@ -45,10 +43,22 @@ void parse_comment(DbcParseState& state) {
 // VAL_TABLE_ and VAL_: value descriptions ("0 = Off, 1 = On") of signals and shared tables.
 namespace {
 
+// The longest value table of the production fixtures has 73 entries (vw_mqb.dbc); tables of
+// diagnostic trouble codes run to a few thousand. 65,536 is every value of a 16-bit signal.
+constexpr size_t kMaxDbcValueEntries = 65536;
+
 // "<int> "<text>"" pairs up to the end of the statement; a repeated value keeps the last text.
-std::map<int64_t, std::string> parse_entries(DbcCursor& cursor) {
+// `statement` names it in the refusal.
+std::map<int64_t, std::string> parse_entries(DbcParseState& state, const std::string& statement) {
+  DbcCursor& cursor = state.cursor;
   std::map<int64_t, std::string> entries;
+  size_t read = 0;
   while (!cursor.at_statement_end()) {
+    const int line = cursor.peek().line;
+    if (++read > kMaxDbcValueEntries)
+      throw_dbc_limit(state.db.file, line, "value descriptions in " + statement, read,
+                      kMaxDbcValueEntries);
+    state.count_entries(1, line);
     const int64_t value = cursor.expect_integer("a value");
     entries[value] = cursor.expect_string("the description of value " + std::to_string(value));
   }
@@ -62,15 +72,16 @@ void parse_value_table(DbcParseState& state) {
   const DbcToken keyword = cursor.next();
   DbcValueTable table;
   table.name = cursor.expect_name("the value table name");
-  table.entries = parse_entries(cursor);
+  table.entries = parse_entries(state, "VAL_TABLE_ " + table.name);
   cursor.end_statement("VAL_TABLE_ " + table.name, state.db.warnings);
-  for (DbcValueTable& other : state.db.value_tables) {
-    if (other.name == table.name) {
-      state.warn(keyword.line, "value table '" + table.name + "' is defined again; the last wins");
-      other = std::move(table);
-      return;
-    }
+  const auto other = state.value_table_by_name.find(table.name);
+  if (other != state.value_table_by_name.end()) {
+    state.warn(keyword.line, "value table '" + table.name + "' is defined again; the last wins");
+    state.db.value_tables[other->second] = std::move(table);
+    return;
   }
+  state.count_entries(1, keyword.line);
+  state.value_table_by_name.emplace(table.name, state.db.value_tables.size());
   state.db.value_tables.push_back(std::move(table));
 }
 
@@ -83,13 +94,13 @@ void parse_value_descriptions(DbcParseState& state) {
                           cursor.peek().text.find_first_not_of("0123456789") == std::string::npos;
   if (!for_signal) {
     const std::string variable = cursor.expect_name("the message id or environment variable");
-    parse_entries(cursor);
+    parse_entries(state, "VAL_ " + variable);
     cursor.end_statement("VAL_ " + variable, state.db.warnings);
     return;
   }
   const uint64_t dbc_id = cursor.expect_unsigned("the message id", UINT32_MAX);
   const std::string name = cursor.expect_name("the signal name");
-  auto entries = parse_entries(cursor);
+  auto entries = parse_entries(state, "VAL_ " + std::to_string(dbc_id) + " " + name);
   cursor.end_statement("VAL_ " + std::to_string(dbc_id) + " " + name, state.db.warnings);
   if (DbcSignal* signal = state.signal_for(dbc_id, name, keyword.line, "VAL_"))
     signal->value_descriptions = std::move(entries);
@@ -137,6 +148,7 @@ void parse_mux_ranges(DbcParseState& state) {
         dash == std::string::npos ? std::nullopt : parse_dbc_unsigned(word.substr(dash + 1));
     if (!low || !high) cursor.fail_at(token, "expected a value range such as 3-5");
     if (*low > *high) cursor.fail_at(token, "value range ends below its start");
+    state.count_entries(1, token.line);
     ranges.push_back({*low, *high});
     if (!cursor.accept_punctuation(',')) break;
   }

@@ -55,6 +55,7 @@ void parse_attribute_definition(DbcParseState& state) {
   } else if (type == "ENUM") {
     definition.type = DbcAttributeType::kEnum;
     while (cursor.peek().kind == DbcTokenKind::kString) {
+      state.count_entries(1, cursor.peek().line);
       definition.enum_names.push_back(cursor.next().text);
       if (!cursor.accept_punctuation(',')) break;
     }
@@ -64,6 +65,8 @@ void parse_attribute_definition(DbcParseState& state) {
   cursor.end_statement("BA_DEF_ \"" + name + "\"", state.db.warnings);
   if (state.attribute_definitions.count(name) != 0)
     state.warn(definition.line, "attribute '" + name + "' is defined again; the last wins");
+  else
+    state.count_entries(1, definition.line);
   state.attribute_definitions[name] = definition;
 }
 
@@ -73,6 +76,7 @@ void parse_attribute_default(DbcParseState& state) {
   const std::string name = cursor.expect_string("the attribute name");
   const DbcAttributeValue value = parse_value(cursor);
   cursor.end_statement("BA_DEF_DEF_ \"" + name + "\"", state.db.warnings);
+  if (state.attribute_defaults.count(name) == 0) state.count_entries(1, value.line);
   state.attribute_defaults[name] = value;
 }
 
@@ -109,6 +113,7 @@ void parse_attribute_value(DbcParseState& state) {
   } else {
     return;  // database, node and environment attributes: none is applied
   }
+  state.count_entries(1, keyword.line);
   state.attribute_assignments.push_back(std::move(assignment));
 }
 

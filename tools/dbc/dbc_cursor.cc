@@ -21,19 +21,20 @@ bool is_name(const std::string& word) {
 
 }  // namespace
 
-DbcCursor::DbcCursor(std::vector<DbcToken> tokens, std::string file)
-    : tokens_(std::move(tokens)), file_(std::move(file)) {
-  if (tokens_.empty() || tokens_.back().kind != DbcTokenKind::kEnd) tokens_.emplace_back();
-}
+DbcCursor::DbcCursor(std::string_view text, std::string file)
+    : file_(std::move(file)), lexer_(text, file_) {}
 
 const DbcToken& DbcCursor::peek(size_t ahead) const {
-  const size_t index = pos_ + ahead;
-  return index < tokens_.size() ? tokens_[index] : tokens_.back();
+  // std::deque keeps references to its elements valid while it grows at the back.
+  while (ahead_.size() <= ahead) ahead_.push_back(lexer_.next());
+  return ahead_[ahead];
 }
 
-const DbcToken& DbcCursor::next() {
-  const DbcToken& token = peek();
-  if (pos_ + 1 < tokens_.size()) ++pos_;
+DbcToken DbcCursor::next() {
+  peek();
+  DbcToken token = std::move(ahead_.front());
+  ahead_.pop_front();
+  previous_line_ = token.line;
   return token;
 }
 
@@ -117,7 +118,7 @@ void DbcCursor::end_statement(const std::string& what, std::vector<std::string>&
   if (accept_punctuation(';')) return;
   if (at_end() || keyword_starts_line()) {
     // The line of the statement that lacks it: the token before this one.
-    const int line = pos_ > 0 ? tokens_[pos_ - 1].line : peek().line;
+    const int line = previous_line_ > 0 ? previous_line_ : peek().line;
     warnings.push_back(dbc_message(file_, line, "missing ';' after " + what));
     return;
   }
@@ -125,7 +126,7 @@ void DbcCursor::end_statement(const std::string& what, std::vector<std::string>&
 }
 
 void DbcCursor::skip_statement(std::vector<std::string>& warnings) {
-  const DbcToken& keyword = next();
+  const DbcToken keyword = next();
   while (!at_statement_end()) next();
   end_statement(keyword.text + " statement", warnings);
 }

@@ -1,9 +1,12 @@
-// The parser's view of the token list: typed "expect" reads that throw "FILE:LINE: expected ...
-// (near 'token')" at the token that is wrong, and the end-of-statement rule.
+// The parser's view of the tokens: typed "expect" reads that throw "FILE:LINE: expected ...
+// (near 'token')" at the token that is wrong, and the end-of-statement rule. Tokens are lexed as
+// they are asked for and dropped once read, so at most two are held at a time.
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tools/dbc/dbc_lexer.h"
@@ -12,11 +15,15 @@ namespace flipnet::tools {
 
 class DbcCursor {
  public:
-  DbcCursor(std::vector<DbcToken> tokens, std::string file);
+  // `text` must outlive the cursor.
+  DbcCursor(std::string_view text, std::string file);
+  DbcCursor(const DbcCursor&) = delete;  // the lexer refers to file_
+  DbcCursor& operator=(const DbcCursor&) = delete;
 
   const std::string& file() const { return file_; }
+  // The token `ahead` places on (0 or 1); the reference is valid until the next next().
   const DbcToken& peek(size_t ahead = 0) const;
-  const DbcToken& next();
+  DbcToken next();
   bool at_end() const { return peek().kind == DbcTokenKind::kEnd; }
 
   bool peek_punctuation(char c) const;
@@ -50,9 +57,11 @@ class DbcCursor {
  private:
   bool keyword_starts_line() const;
 
-  std::vector<DbcToken> tokens_;
   std::string file_;
-  size_t pos_ = 0;
+  // Lexing on demand changes only what is buffered, not what the parser sees: peek stays const.
+  mutable DbcLexer lexer_;
+  mutable std::deque<DbcToken> ahead_;  // tokens lexed but not yet read, the next first
+  int previous_line_ = 0;               // of the token next() returned last
 };
 
 }  // namespace flipnet::tools

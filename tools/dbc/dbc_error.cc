@@ -28,4 +28,10 @@ void throw_dbc_error(const std::string& file, int line, const std::string& what,
   throw ToolError(dbc_message(file, line, what, near));
 }
 
+void throw_dbc_limit(const std::string& file, int line, const std::string& what, uint64_t value,
+                     uint64_t limit) {
+  throw ToolError(dbc_message(
+      file, line, what + ": " + std::to_string(value) + "; the limit is " + std::to_string(limit)));
+}
+
 }  // namespace flipnet::tools

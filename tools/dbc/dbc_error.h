@@ -18,4 +18,8 @@ std::string dbc_hex(uint64_t value);
 [[noreturn]] void throw_dbc_error(const std::string& file, int line, const std::string& what,
                                   const std::string& near = "");
 
+// The refusal of every reader limit: "FILE:LINE: <what>: <value>; the limit is <limit>".
+[[noreturn]] void throw_dbc_limit(const std::string& file, int line, const std::string& what,
+                                  uint64_t value, uint64_t limit);
+
 }  // namespace flipnet::tools

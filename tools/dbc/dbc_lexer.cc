@@ -40,109 +40,29 @@ bool is_punctuation(char c) {
   return c != '\0' && std::strchr(":;|@()[],", c) != nullptr;
 }
 
-class Lexer {
- public:
-  Lexer(const std::string& text, const std::string& file) : text_(text), file_(file) {
-    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // the BOM some Windows tools write
-  }
+// The longest line of the production files under tests/fixtures/third_party/dbc is 1,840 bytes
+// (vw_mqb.dbc's longest VAL_); generators write a whole value table or node list on one line,
+// so 1 MiB admits tables of tens of thousands of entries and still refuses a file that is one
+// endless line before any of it is read.
+constexpr size_t kMaxDbcLineBytes = size_t{1} << 20;
 
-  std::vector<DbcToken> run() {
-    std::vector<DbcToken> tokens;
-    tokens.reserve(text_.size() / 6);  // production files: one token per 6-8 bytes
-    while (skip_space_and_comments()) {
-      DbcToken token;
-      token.line = line_;
-      token.starts_line = line_ != last_token_line_;
-      last_token_line_ = line_;
-      const char c = text_[pos_];
-      if (c == '"') {
-        token.kind = DbcTokenKind::kString;
-        token.text = read_string();
-      } else if (is_word_char(c)) {
-        token.kind = DbcTokenKind::kWord;
-        const size_t start = pos_;
-        while (pos_ < text_.size() && is_word_char(text_[pos_])) ++pos_;
-        token.text = text_.substr(start, pos_ - start);
-      } else if (is_punctuation(c)) {
-        token.kind = DbcTokenKind::kPunctuation;
-        token.text = std::string(1, c);
-        ++pos_;
-      } else {
-        throw_dbc_error(file_, line_, "unexpected character outside a string",
-                        text_.substr(pos_, 20));
-      }
-      tokens.push_back(std::move(token));
-    }
-    DbcToken end;
-    end.line = line_;
-    end.starts_line = true;
-    tokens.push_back(end);
-    return tokens;
+// The line breaks as the lexer counts them (CR LF, LF or a lone CR), checked in one pass.
+void check_line_lengths(std::string_view text, const std::string& file) {
+  size_t line_start = 0;
+  int line = 1;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    const bool end = i == text.size();
+    if (!end && text[i] != '\n' && text[i] != '\r') continue;
+    if (i - line_start > kMaxDbcLineBytes)
+      throw_dbc_error(file, line,
+                      "line length: " + std::to_string(i - line_start) + " bytes; the limit is " +
+                          std::to_string(kMaxDbcLineBytes) + " bytes");
+    if (end) break;
+    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    ++line;
+    line_start = i + 1;
   }
-
- private:
-  // At a line break (CR LF, LF or CR) consumes it, counts the line and returns true.
-  bool take_line_break() {
-    if (text_[pos_] == '\r') {
-      ++pos_;
-      if (pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
-    } else if (text_[pos_] == '\n') {
-      ++pos_;
-    } else {
-      return false;
-    }
-    ++line_;
-    return true;
-  }
-
-  // False at the end of the text.
-  bool skip_space_and_comments() {
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
-      if (take_line_break()) continue;
-      if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
-        ++pos_;
-      } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
-        while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
-      } else {
-        return true;
-      }
-    }
-    return false;
-  }
-
-  std::string read_string() {
-    const int start_line = line_;
-    const size_t start = pos_;
-    ++pos_;  // the opening quote
-    std::string bytes;
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
-      if (c == '"') {
-        ++pos_;
-        return dbc_text_to_utf8(bytes);
-      }
-      if (c == '\\' && pos_ + 1 < text_.size() &&
-          (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\')) {
-        bytes += text_[pos_ + 1];
-        pos_ += 2;
-      } else if (take_line_break()) {
-        bytes += '\n';  // multi-line comments keep their breaks, as LF whatever the file used
-      } else {
-        bytes += c;
-        ++pos_;
-      }
-    }
-    throw_dbc_error(file_, start_line, "string is not closed by '\"' before the end of the file",
-                    text_.substr(start, 40));
-  }
-
-  const std::string& text_;
-  const std::string& file_;
-  size_t pos_ = 0;
-  int line_ = 1;
-  int last_token_line_ = 0;
-};
+}
 
 }  // namespace
 
@@ -189,8 +109,95 @@ bool is_dbc_keyword(const std::string& word) {
                      [&word](const char* keyword) { return word == keyword; });
 }
 
-std::vector<DbcToken> tokenize_dbc(const std::string& text, const std::string& file) {
-  return Lexer(text, file).run();
+DbcLexer::DbcLexer(std::string_view text, const std::string& file) : text_(text), file_(file) {
+  check_line_lengths(text_, file_);
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // the BOM some Windows tools write
+}
+
+DbcToken DbcLexer::next() {
+  DbcToken token;
+  if (!skip_space_and_comments()) {
+    token.line = line_;
+    token.starts_line = true;
+    return token;  // kEnd
+  }
+  token.line = line_;
+  token.starts_line = line_ != last_token_line_;
+  last_token_line_ = line_;
+  const char c = text_[pos_];
+  if (c == '"') {
+    token.kind = DbcTokenKind::kString;
+    token.text = read_string();
+  } else if (is_word_char(c)) {
+    token.kind = DbcTokenKind::kWord;
+    const size_t start = pos_;
+    while (pos_ < text_.size() && is_word_char(text_[pos_])) ++pos_;
+    token.text = std::string(text_.substr(start, pos_ - start));
+  } else if (is_punctuation(c)) {
+    token.kind = DbcTokenKind::kPunctuation;
+    token.text = std::string(1, c);
+    ++pos_;
+  } else {
+    throw_dbc_error(file_, line_, "unexpected character outside a string",
+                    std::string(text_.substr(pos_, 20)));
+  }
+  return token;
+}
+
+// At a line break (CR LF, LF or CR) consumes it, counts the line and returns true.
+bool DbcLexer::take_line_break() {
+  if (text_[pos_] == '\r') {
+    ++pos_;
+    if (pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
+  } else if (text_[pos_] == '\n') {
+    ++pos_;
+  } else {
+    return false;
+  }
+  ++line_;
+  return true;
+}
+
+// False at the end of the text.
+bool DbcLexer::skip_space_and_comments() {
+  while (pos_ < text_.size()) {
+    const char c = text_[pos_];
+    if (take_line_break()) continue;
+    if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {
+      ++pos_;
+    } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
+      while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+    } else {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string DbcLexer::read_string() {
+  const int start_line = line_;
+  const size_t start = pos_;
+  ++pos_;  // the opening quote
+  std::string bytes;
+  while (pos_ < text_.size()) {
+    const char c = text_[pos_];
+    if (c == '"') {
+      ++pos_;
+      return dbc_text_to_utf8(bytes);
+    }
+    if (c == '\\' && pos_ + 1 < text_.size() &&
+        (text_[pos_ + 1] == '"' || text_[pos_ + 1] == '\\')) {
+      bytes += text_[pos_ + 1];
+      pos_ += 2;
+    } else if (take_line_break()) {
+      bytes += '\n';  // multi-line comments keep their breaks, as LF whatever the file used
+    } else {
+      bytes += c;
+      ++pos_;
+    }
+  }
+  throw_dbc_error(file_, start_line, "string is not closed by '\"' before the end of the file",
+                  std::string(text_.substr(start, 40)));
 }
 
 }  // namespace flipnet::tools

@@ -1,10 +1,12 @@
-// First pass of the DBC reader: bytes to tokens, with the line each starts on. The DBC grammar is
-// free-form (newlines are white space), but real files are written line by line, and both the
+// The DBC reader's tokens, read one at a time as the parser asks for them (so memory stays a
+// small multiple of the file whatever it holds), each with the line it starts on. The DBC grammar
+// is free-form (newlines are white space), but real files are written line by line, and both the
 // error messages and the missing-';' tolerance (dbc_cursor.h) need the lines.
 #pragma once
 
+#include <cstddef>
 #include <string>
-#include <vector>
+#include <string_view>
 
 namespace flipnet::tools {
 
@@ -23,10 +25,28 @@ struct DbcToken {
 };
 
 // Skips a UTF-8 byte order mark, white space and // comments; CR LF, LF and a lone CR each end a
-// line; inside strings \" is a quote, \\ a backslash, CR LF becomes LF. Always ends with one
-// kEnd token. Throws ToolError "FILE:LINE: ..." for a character outside strings that no DBC
-// token has and for a string that never ends.
-std::vector<DbcToken> tokenize_dbc(const std::string& text, const std::string& file);
+// line; inside strings \" is a quote, \\ a backslash, CR LF becomes LF. Throws ToolError
+// "FILE:LINE: ..." for a character outside strings that no DBC token has, for a string that never
+// ends, and (from the constructor, before any token) for a line longer than kMaxDbcLineBytes.
+class DbcLexer {
+ public:
+  // `text` must outlive the lexer; `file` only names it in messages.
+  DbcLexer(std::string_view text, const std::string& file);
+
+  // The next token; kEnd at the end of the text and on every call after.
+  DbcToken next();
+
+ private:
+  bool take_line_break();
+  bool skip_space_and_comments();
+  std::string read_string();
+
+  std::string_view text_;
+  const std::string& file_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int last_token_line_ = 0;
+};
 
 // The words that start a DBC statement. The reader needs the full list, not just the statements
 // it reads: a keyword at the start of a line ends a statement whose ';' is missing, and a word

@@ -12,6 +12,16 @@ namespace {
 constexpr uint64_t kExtendedFlag = 0x80000000u;  // bit 31 of a DBC id: 29-bit identifier
 constexpr const char* kNoNode = "Vector__XXX";
 
+// The production fixtures have at most 143 messages (toyota_2017_ref_pt.dbc) and a whole
+// vehicle's DBC a few thousand; 65,536 is ten times that and 32 times every 11-bit id.
+constexpr size_t kMaxDbcMessages = 65536;
+// A 64-byte CAN FD payload holds at most 512 one-bit signals; 4,096 leaves room for eight full
+// multiplexed layouts of them, 95 times the largest production message (tesla_can.dbc's 43).
+constexpr size_t kMaxDbcSignalsPerMessage = 4096;
+// The production fixtures have at most 1,348 signals (vw_mqb.dbc) and a whole vehicle's DBC a
+// few tens of thousands; 2^18 is ten times that and bounds the signals to about 200 MiB.
+constexpr size_t kMaxDbcSignals = size_t{1} << 18;
+
 // "M", "m<N>" or "m<N>M" between the signal name and ':'.
 void parse_mux_indicator(DbcCursor& cursor, DbcSignal& signal) {
   const DbcToken& token = cursor.peek();
@@ -92,10 +102,12 @@ void parse_message(DbcParseState& state) {
     cursor.fail_at(id_token, "message id " + std::to_string(dbc_id) + " is already used by '" +
                                  other.name + "' at line " + std::to_string(other.line));
   }
-  for (const DbcMessage& other : state.db.messages)
-    if (other.name == message.name)
-      cursor.fail_at(keyword, "message name '" + message.name + "' is already used at line " +
-                                  std::to_string(other.line));
+  const auto same_name = state.message_by_name.find(message.name);
+  if (same_name != state.message_by_name.end())
+    cursor.fail_at(keyword, "message name '" + message.name + "' is already used at line " +
+                                std::to_string(state.db.messages[same_name->second].line));
+  if (state.db.messages.size() == kMaxDbcMessages)
+    throw_dbc_limit(state.db.file, message.line, "messages", kMaxDbcMessages + 1, kMaxDbcMessages);
 
   message.extended = (dbc_id & kExtendedFlag) != 0;
   message.id = static_cast<uint32_t>(dbc_id & ~kExtendedFlag);
@@ -107,6 +119,8 @@ void parse_message(DbcParseState& state) {
                                                    : "above 0x7FF without bit 31") +
                                  "); it is read, but no frame on a bus can match it");
   state.message_by_dbc_id[dbc_id] = state.db.messages.size();
+  state.message_by_name.emplace(message.name, state.db.messages.size());
+  state.signal_by_name.emplace_back();
   state.db.messages.push_back(std::move(message));
   state.signals_allowed = true;
   state.open_message = state.db.messages.size() - 1;
@@ -143,21 +157,34 @@ void parse_signal(DbcParseState& state) {
   signal.unit = cursor.expect_string("the unit");
   // Receivers: "A,B,C" on the same line; none at all is read as none (canmatrix does the same).
   while (cursor.peek().kind == DbcTokenKind::kWord && !cursor.at_statement_end()) {
+    const int line = cursor.peek().line;
     const std::string receiver = cursor.expect_name("a receiving node");
-    if (receiver != kNoNode) signal.receivers.push_back(receiver);
+    if (receiver != kNoNode) {
+      state.count_entries(1, line);
+      signal.receivers.push_back(receiver);
+    }
     if (!cursor.accept_punctuation(',')) break;
   }
 
   if (!state.open_message) return;  // a signal of VECTOR__INDEPENDENT_SIG_MSG
   DbcMessage& message = state.db.messages[*state.open_message];
-  for (const DbcSignal& other : message.signals)
-    if (other.name == signal.name)
-      cursor.fail_at(name_token, "signal '" + signal.name + "' is already in message '" +
-                                     message.name + "' (line " + std::to_string(other.line) + ")");
+  auto& by_name = state.signal_by_name[*state.open_message];
+  const auto same_name = by_name.find(signal.name);
+  if (same_name != by_name.end())
+    cursor.fail_at(name_token, "signal '" + signal.name + "' is already in message '" +
+                                   message.name + "' (line " +
+                                   std::to_string(message.signals[same_name->second].line) + ")");
+  if (message.signals.size() == kMaxDbcSignalsPerMessage)
+    throw_dbc_limit(state.db.file, signal.line, "signals in message '" + message.name + "'",
+                    kMaxDbcSignalsPerMessage + 1, kMaxDbcSignalsPerMessage);
+  if (state.signal_count == kMaxDbcSignals)
+    throw_dbc_limit(state.db.file, signal.line, "signals", kMaxDbcSignals + 1, kMaxDbcSignals);
   if (!dbc_signal_fits(signal, message.length)) {
     signal.defect = fit_defect(signal, message, state.db.file);
     state.db.warnings.push_back(signal.defect);
   }
+  by_name.emplace(signal.name, message.signals.size());
+  ++state.signal_count;
   message.signals.push_back(std::move(signal));
 }
 

@@ -9,6 +9,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "tools/dbc/dbc_cursor.h"
@@ -41,9 +43,15 @@ struct DbcAttributeAssignment {  // BA_ on a message or a signal (the only ones 
 };
 
 struct DbcParseState {
-  DbcParseState(std::vector<DbcToken> tokens, const std::string& file);
+  // `text` must outlive the state.
+  DbcParseState(std::string_view text, const std::string& file);
 
+  // Each warning is kept; beyond kMaxDbcWarnings the file is refused (check_warnings).
   void warn(int line, const std::string& what);
+  void check_warnings(int line) const;
+  // Counts `count` more entries against kMaxDbcEntries (receivers, value descriptions, enum names,
+  // mux ranges, attribute definitions, defaults and values, value tables) and refuses beyond it.
+  void count_entries(size_t count, int line);
   // The message a CM_/VAL_/BA_/SIG_VALTYPE_/SG_MUL_VAL_ names by its DBC id, or nullptr with a
   // warning if there is none (a stale entry); silently nullptr for VECTOR__INDEPENDENT_SIG_MSG.
   DbcMessage* message_for(uint64_t dbc_id, int line, const std::string& statement);
@@ -53,6 +61,15 @@ struct DbcParseState {
 
   DbcCursor cursor;
   DbcDatabase db;
+  // Hashed indexes, so each duplicate check and lookup by name costs the same however many
+  // objects the file has.
+  std::unordered_map<std::string, size_t> node_by_name;         // into db.nodes
+  std::unordered_map<std::string, size_t> message_by_name;      // into db.messages
+  std::unordered_map<std::string, size_t> value_table_by_name;  // into db.value_tables
+  // One per db.messages entry: its signals by name.
+  std::vector<std::unordered_map<std::string, size_t>> signal_by_name;
+  size_t signal_count = 0;                       // over all messages
+  size_t entry_count = 0;                        // what count_entries counted
   std::map<uint64_t, size_t> message_by_dbc_id;  // the id as written, bit 31 included
   std::set<uint64_t> skipped_dbc_ids;            // VECTOR__INDEPENDENT_SIG_MSG
   // After a BO_ and its SG_ lines only: SG_ is allowed there and nowhere else.

@@ -1,9 +1,11 @@
 #include "tools/dbc/dbc_reader.h"
 
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "tools/common/file_bytes.h"
+#include "tools/dbc/dbc_error.h"
 #include "tools/dbc/dbc_lexer.h"
 #include "tools/dbc/dbc_numbers.h"
 #include "tools/dbc/dbc_parse_state.h"
@@ -12,7 +14,8 @@ namespace flipnet::tools {
 
 DbcDatabase read_dbc_file(const std::string& path) {
   const std::vector<uint8_t> bytes = read_file_bytes(path, FileKind{"DBC file", kMaxDbcBytes});
-  return parse_dbc(std::string(bytes.begin(), bytes.end()), path);
+  return parse_dbc(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                   path);
 }
 
 // The statement loop: which parser reads which keyword, the header statements (VERSION, NS_,
@@ -41,6 +44,10 @@ void parse_bit_timing(DbcCursor& cursor) {
   cursor.expect_unsigned("BTR2", UINT64_MAX);
 }
 
+// A vehicle has at most a few hundred ECUs; the production fixtures list at most 17
+// (vw_mqb.dbc). 4,096 is 20 times a whole vehicle's worth.
+constexpr size_t kMaxDbcNodes = 4096;
+
 // BU_ : <node> ... — no ';'; the list ends at the next keyword.
 void parse_nodes(DbcParseState& state) {
   DbcCursor& cursor = state.cursor;
@@ -50,12 +57,13 @@ void parse_nodes(DbcParseState& state) {
     const int line = cursor.peek().line;
     const std::string name = cursor.expect_name("a node name");
     if (name == "Vector__XXX") continue;  // "no node", not a node
-    bool listed = false;
-    for (const DbcNode& node : state.db.nodes) listed = listed || node.name == name;
-    if (listed) {
+    if (state.node_by_name.count(name) != 0) {
       state.warn(line, "node '" + name + "' is listed twice in BU_");
       continue;
     }
+    if (state.db.nodes.size() == kMaxDbcNodes)
+      throw_dbc_limit(state.db.file, line, "nodes", kMaxDbcNodes + 1, kMaxDbcNodes);
+    state.node_by_name.emplace(name, state.db.nodes.size());
     state.db.nodes.push_back({name, "", line});
   }
 }
@@ -126,9 +134,13 @@ void check_frame_lengths(DbcParseState& state) {
 
 }  // namespace
 
-DbcDatabase parse_dbc(const std::string& text, const std::string& file) {
-  DbcParseState state(tokenize_dbc(text, file), file);
-  while (!state.cursor.at_end()) parse_statement(state);
+DbcDatabase parse_dbc(std::string_view text, const std::string& file) {
+  DbcParseState state(text, file);
+  while (!state.cursor.at_end()) {
+    parse_statement(state);
+    // The cursor adds its missing-';' warnings without the state: counted here.
+    state.check_warnings(state.cursor.peek().line);
+  }
   apply_attributes(state);
   check_frame_lengths(state);
   return std::move(state.db);

@@ -3,12 +3,15 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "tools/dbc/dbc_model.h"
 
 namespace flipnet::tools {
 
-// The largest DBC of a whole vehicle is a few MB; a file beyond this is not a DBC.
+// The largest DBC of a whole vehicle is a few MB (the production fixtures: at most 127 KB,
+// vw_mqb.dbc); a file beyond this is not a DBC. The reader keeps the file and, by the limits of
+// the statement parsers, at most a few hundred MiB more.
 inline constexpr uint64_t kMaxDbcBytes = uint64_t{64} << 20;
 
 // Reads `path` whole (read_file_bytes) and parses it (parse_dbc); messages name `path`.
@@ -22,6 +25,9 @@ DbcDatabase read_dbc_file(const std::string& path);
 // signal that is not 32/64 bits, a message id or name used twice, a signal name used twice in
 // a message, and an applied attribute (GenMsgCycleTime, VFrameFormat, GenSigStartValue) with a
 // value of the wrong kind. What is odd but readable becomes DbcDatabase::warnings.
-DbcDatabase parse_dbc(const std::string& text, const std::string& file);
+// Refuses (ToolError naming the limit and the value) a line longer than 1 MiB, more than 65,536
+// messages, 262,144 signals, 4,096 signals in one message, 4,096 nodes, 65,536 entries in one
+// VAL_ or VAL_TABLE_, 2^20 entries of lists and attributes, or 10,000 warnings (docs/dbc.md).
+DbcDatabase parse_dbc(std::string_view text, const std::string& file);
 
 }  // namespace flipnet::tools
