@@ -1,5 +1,6 @@
 #include "runtime/can/signal_layout.h"
 
+#include <cfloat>
 #include <cmath>
 
 #include "runtime/can/can_frame.h"
@@ -8,6 +9,12 @@
 namespace flipnet::can {
 namespace {
 
+static_assert(kFloat32Max == static_cast<double>(FLT_MAX), "kFloat32Max is FLT_MAX");
+
+bool within_float32(double value) {
+  return value >= -kFloat32Max && value <= kFloat32Max;
+}
+
 Status validate_scaling(const SignalLayout& signal) {
   if (!std::isfinite(signal.factor) || signal.factor == 0.0 || !std::isfinite(signal.offset)) {
     return Status::Error(ErrorCode::kBadSignalScaling, "signal factor/offset");
@@ -15,6 +22,14 @@ Status validate_scaling(const SignalLayout& signal) {
   if (!std::isfinite(signal.minimum) || !std::isfinite(signal.maximum) ||
       signal.minimum > signal.maximum) {
     return Status::Error(ErrorCode::kBadSignalRange, "signal minimum/maximum");
+  }
+  // The control loop compares float32 values with float(minimum) and float(maximum).
+  if (has_range(signal) && !(within_float32(signal.minimum) && within_float32(signal.maximum))) {
+    return Status::Error(ErrorCode::kBadSignalRange, "signal minimum/maximum beyond float32");
+  }
+  const PhysicalSpan span = decoded_span(signal);
+  if (!(within_float32(span.low) && within_float32(span.high))) {
+    return Status::Error(ErrorCode::kBadSignalScaling, "signal scaling beyond float32");
   }
   if (signal.value_type != static_cast<uint8_t>(ValueType::kInteger)) return Status::Ok();
   // An integer signal whose range holds no raw value (narrower than a step between two of them,
@@ -28,6 +43,18 @@ Status validate_scaling(const SignalLayout& signal) {
 }
 
 }  // namespace
+
+PhysicalSpan decoded_span(const SignalLayout& signal) {
+  double raw_low = -1.0, raw_high = 1.0;  // float signals
+  if (signal.value_type == static_cast<uint8_t>(ValueType::kInteger)) {
+    const RawBounds b = raw_bounds(signal);
+    raw_low = b.int_low;
+    raw_high = b.int_end - 1.0;  // 2^64 - 1 rounds to 2^64, as the decoded double does
+  }
+  const double a = raw_low * signal.factor + signal.offset;
+  const double z = raw_high * signal.factor + signal.offset;
+  return a < z ? PhysicalSpan{a, z} : PhysicalSpan{z, a};
+}
 
 Status validate_signal_placement(const SignalLayout& signal, size_t payload_length) {
   if (payload_length > kMaxFdPayload ||

@@ -49,10 +49,27 @@ constexpr uint32_t motorola_msb_position(uint32_t start_bit) {
   return 8 * (start_bit / 8) + (7 - start_bit % 8);
 }
 
+// The largest finite float32, as a double: the policy's inputs and outputs are float32, so the
+// physical values a bound signal carries must lie within +-kFloat32Max (docs/can-codec.md).
+constexpr double kFloat32Max = 3.4028234663852886e38;  // FLT_MAX
+
+// The lowest and highest raw * factor + offset, computed in double as decoding computes it, over
+// the raw values the float32 rule covers: for integer signals every integer of the bit width; for
+// float signals the raw values -1 to 1 only, since a float raw value may itself be infinite, NaN
+// or (float64) beyond float32, so no scaling makes every frame finite, but a factor such as 1e308
+// would turn every non-zero float32 into infinity. For a signal whose length and type are valid.
+struct PhysicalSpan {
+  double low;
+  double high;
+};
+PhysicalSpan decoded_span(const SignalLayout& signal);
+
 // The checks that make encode and decode total over `payload_length` bytes: known enums and flags,
 // reserved zero, length 1-64 (32/64 for floats), every bit inside the payload, a valid CAN/CAN FD
 // payload length, finite non-zero factor, finite offset, and a finite ordered range that holds at
-// least one raw value of the signal's integer range. The codec runs it on every call.
+// least one raw value of the signal's integer range. Then what float32 needs: a range within
+// +-kFloat32Max (kBadSignalRange) and a decoded_span within it (kBadSignalScaling), so every raw
+// value of an integer signal decodes to a finite float32. The codec runs it on every call.
 Status validate_signal_layout(const SignalLayout& signal, size_t payload_length);
 
 // Only the placement part of the above (enums, length, bits inside the payload), for code that

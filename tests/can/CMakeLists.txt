@@ -4,6 +4,7 @@ add_executable(test_can
   test_signal_golden_vectors.cc
   test_signal_bits_round_trip_every_position.cc
   test_signal_scaling_rounds_and_clamps.cc
+  test_signal_scaling_fits_float32.cc
   test_codec_matches_canmatrix_reference.cc
   test_crc16_check_value.cc
   test_e2e_profile05.cc

@@ -66,3 +66,20 @@ dbc_bounded(a_line_beyond_1_MiB_is_refused line_over_the_limit
 dbc_bounded(a_file_beyond_64_MiB_is_refused file_over_the_limit
   EXPECT_ERROR "file_over_the_limit.dbc: larger than 67108864 bytes")
 
+# The exporter refuses to bind a signal whose physical values float32 cannot carry, naming the
+# signal, its scaling and float32's range (docs/can-codec.md); the old exporter bound it.
+if(TARGET flipnet-export)
+  set(pendulum ${FLIPNET_THIRD_PARTY_FIXTURES}/gops/ddpg_gym_pendulum)
+  foreach(case scaling range)
+    if(case STREQUAL scaling)
+      set(expect "--obs item 3: .*signal_scaling_beyond_float32.dbc:12: signal 'Sensors.Speed' \\(factor 1e\\+308, offset 0\\) decodes its raw values 0..255 to 0..inf, beyond float32's range -3.4028235e\\+38 to 3.4028235e\\+38")
+    else()
+      set(expect "--obs item 3: .*signal_range_beyond_float32.dbc:12: signal 'Sensors.Speed' has the range \\[0\\|1e\\+39\\], beyond float32's range")
+    endif()
+    flipnet_add_bounded_test(NAME dbc_bounded.export_refuses_a_signal_${case}_beyond_float32
+      GENERATOR ${hostile} CASE signal_${case}_beyond_float32
+      INPUT signal_${case}_beyond_float32.dbc EXPECT_ERROR "${expect}"
+      COMMAND $<TARGET_FILE:flipnet-export> ${pendulum} -o @WORK@/bound.flip --dbc @INPUT@
+        --obs Angle,Rate,Speed --act Torque --rx-timeout-ms 100)
+  endforeach()
+endif()

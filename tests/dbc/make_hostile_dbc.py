@@ -72,6 +72,17 @@ def write(path, text):
         out.write(text)
 
 
+def float32_binding(speed_scaling):
+    # pendulum's policy: 3 inputs, 1 output; Speed carries the scaling under test.
+    return (HEADER +
+            "BO_ 256 Sensors: 8 ECU\n"
+            " SG_ Angle : 0|16@1- (0.001,0) [-32|32] \"rad\" ECU\n"
+            " SG_ Rate : 16|16@1- (0.001,0) [-32|32] \"rad/s\" ECU\n"
+            f" SG_ Speed : 32|8@1+ {speed_scaling} \"\" ECU\n\n"
+            "BO_ 512 Command: 8 ECU\n"
+            " SG_ Torque : 0|16@1- (0.001,0) [-2|2] \"Nm\" ECU\n")
+
+
 def main():
     case, path = sys.argv[1], sys.argv[2]
     if case == "messages_over_the_limit":
@@ -107,6 +118,11 @@ def main():
         write(path, HEADER)
         with open(path, "r+b") as out:
             out.truncate(MAX_DBC_BYTES + 1)
+    elif case == "signal_scaling_beyond_float32":
+        # Raw 0 decodes to 0, every other raw value beyond float32.
+        write(path, float32_binding("(1e308,0) [0|0]"))
+    elif case == "signal_range_beyond_float32":
+        write(path, float32_binding("(1,0) [0|1e39]"))
     else:
         sys.exit(f"unknown case {case}")
 

@@ -1,10 +1,54 @@
 #include "tools/can_binding/can_bound_signal.h"
 
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
 #include "tools/common/tool_error.h"
 #include "tools/dbc/dbc_error.h"
+#include "tools/dbc/dbc_listing.h"
 #include "tools/dbc/dbc_lookup.h"
 
 namespace flipnet::tools {
+namespace {
+
+constexpr const char* kFloat32Range =
+    "float32's range -3.4028235e+38 to 3.4028235e+38 (the model's inputs and outputs are float32)";
+
+// "raw values 0..255", "raw values -128..127": what decoded_span spans.
+std::string raw_values(const DbcSignal& s) {
+  if (s.value_type != DbcValueType::kInteger) return "raw values -1..1";
+  const uint32_t n = s.length;
+  if (s.is_signed)
+    return "raw values -" + std::to_string(uint64_t{1} << (n - 1)) + ".." +
+           std::to_string((uint64_t{1} << (n - 1)) - 1);
+  return "raw values 0.." + std::to_string(n == 64 ? UINT64_MAX : (uint64_t{1} << n) - 1);
+}
+
+// The float32 rule of validate_signal_layout (docs/can-codec.md), with the numbers a user needs
+// to fix the DBC: the runtime's own check would only say "scaling beyond float32".
+void check_float32_range(const DbcDatabase& db, const DbcMessage& m, const DbcSignal& s,
+                         const std::string& item) {
+  const can::SignalLayout layout = runtime_layout(s);
+  if (!std::isfinite(s.factor) || s.factor == 0.0 || !std::isfinite(s.offset)) return;
+  const std::string name = "signal '" + m.name + "." + s.name + "'";
+  const auto inside = [](double v) { return v >= -can::kFloat32Max && v <= can::kFloat32Max; };
+  if (can::has_range(layout) && !(inside(s.minimum) && inside(s.maximum)))
+    throw ToolError(item + ": " +
+                    dbc_message(db.file, s.line,
+                                name + " has the range [" + format_dbc_number(s.minimum) + "|" +
+                                    format_dbc_number(s.maximum) + "], beyond " + kFloat32Range));
+  const can::PhysicalSpan span = can::decoded_span(layout);
+  if (!(inside(span.low) && inside(span.high)))
+    throw ToolError(item + ": " +
+                    dbc_message(db.file, s.line,
+                                name + " (factor " + format_dbc_number(s.factor) + ", offset " +
+                                    format_dbc_number(s.offset) + ") decodes its " + raw_values(s) +
+                                    " to " + format_dbc_number(span.low) + ".." +
+                                    format_dbc_number(span.high) + ", beyond " + kFloat32Range));
+}
+
+}  // namespace
 
 std::vector<BoundSignal> resolve_bound_signals(const DbcDatabase& db,
                                                const std::vector<std::string>& names,
@@ -15,6 +59,7 @@ std::vector<BoundSignal> resolve_bound_signals(const DbcDatabase& db,
                     " signals but the model has " + dim + " " + std::to_string(expected) +
                     ": bind each one exactly once");
   std::vector<BoundSignal> out;
+  std::unordered_map<const DbcSignal*, size_t> bound;  // into `out`
   for (uint32_t i = 0; i < names.size(); ++i) {
     const std::string item = std::string(flag) + " item " + std::to_string(i + 1);
     DbcSignalRef ref;
@@ -30,11 +75,12 @@ std::vector<BoundSignal> resolve_bound_signals(const DbcDatabase& db,
                                   "signal '" + ref.message->name + "." + s.name +
                                       "' is multiplexed (or a multiplexer switch); the binding "
                                       "cannot follow a switch value"));
-    for (const BoundSignal& b : out) {
-      if (b.signal == ref.signal)
-        throw ToolError(item + ": signal '" + ref.message->name + "." + s.name +
-                        "' is already bound by " + b.flag);
-    }
+    const auto twice = bound.find(ref.signal);
+    if (twice != bound.end())
+      throw ToolError(item + ": signal '" + ref.message->name + "." + s.name +
+                      "' is already bound by " + out[twice->second].flag);
+    check_float32_range(db, *ref.message, s, item);
+    bound.emplace(ref.signal, out.size());
     out.push_back({ref.message, ref.signal, i, item + " '" + names[i] + "'"});
   }
   return out;

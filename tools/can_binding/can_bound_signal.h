@@ -1,6 +1,7 @@
 // --obs/--act items -> the DBC signals they name, with the checks that need only the signal:
 // found (find_signal: unknown, ambiguous and defective names refused), not multiplexed, not
-// bound twice, and as many as the model has inputs (outputs). Also the DBC -> runtime layout.
+// bound twice, physical values float32 can carry (docs/can-codec.md), and as many as the model
+// has inputs (outputs). Also the DBC -> runtime layout.
 #pragma once
 
 #include <cstdint>
