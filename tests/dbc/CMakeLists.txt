@@ -39,8 +39,9 @@ function(dbc_bounded name case)
 endfunction()
 dbc_bounded(100000_messages_are_refused_at_the_message_limit messages_over_the_limit
   EXPECT_ERROR "messages_over_the_limit.dbc:196617: messages: 65537; the limit is 65536")
-# The old duplicate scans took 11.6 s on this file (20.7 s on 100,000 messages): 6 s catches them.
-dbc_bounded(65536_messages_are_read_in_linear_time messages_at_the_limit EXPECT_SUCCESS SECONDS 6)
+# The old duplicate scans took 11.6 s on this file (29.6 s at load average 7), the reader now 1.1 s
+# (3.6 s at load 7): 10 s catches a quadratic scan on any load.
+dbc_bounded(65536_messages_are_read_in_linear_time messages_at_the_limit EXPECT_SUCCESS SECONDS 10)
 dbc_bounded(100000_signals_in_one_message_are_refused signals_in_one_message_over_the_limit
   EXPECT_ERROR ":4106: signals in message 'Big': 4097; the limit is 4096")
 dbc_bounded(4096_signals_in_one_message_are_read signals_in_one_message_at_the_limit
