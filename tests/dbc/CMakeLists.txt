@@ -65,9 +65,9 @@ dbc_bounded(megabytes_of_parentheses_in_a_skipped_statement_are_read_in_one_pass
   megabytes_of_parentheses_in_a_skipped_statement EXPECT_SUCCESS)
 dbc_bounded(a_line_beyond_1_MiB_is_refused line_over_the_limit
   EXPECT_ERROR "line_over_the_limit.dbc:9: line length: 1048583 bytes. the limit is 1048576 bytes")
-# read_file_bytes's refusal; the second form is the one of its FileKind version (bounds-checkpoint).
+# read_file_bytes's refusal: the file's size is checked before any byte is read.
 dbc_bounded(a_file_beyond_64_MiB_is_refused file_over_the_limit
-  EXPECT_ERROR "file_over_the_limit.dbc: (larger than 67108864 bytes|DBC file of 67108865 bytes is too large. the limit is 67108864)")
+  EXPECT_ERROR "file_over_the_limit.dbc: DBC file of 67108865 bytes is too large. the limit is 67108864")
 
 # The exporter refuses to bind a signal whose physical values float32 cannot carry, naming the
 # signal, its scaling and float32's range (docs/can-codec.md); the old exporter bound it.
