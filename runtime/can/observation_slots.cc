@@ -1,6 +1,7 @@
 #include "runtime/can/observation_slots.h"
 
 #include "runtime/can/signal_codec.h"
+#include "runtime/can/signal_layout.h"
 
 namespace flipnet::can {
 
@@ -54,7 +55,7 @@ FrameVerdict ObservationSlots::accept(const CanFrame& frame, int64_t now_ns, uin
     const blob::SignalRecord& s = binding_->signals[i];
     double physical = 0.0;
     if (!decode_signal(s.layout, payload, &physical).ok()) return FrameVerdict::kWrongFormat;
-    values_[s.model_index] = static_cast<float>(physical);
+    values_[s.model_index] = physical_to_float32(physical);
     received_ns_[s.model_index] = now_ns;
     received_[s.model_index] = true;
   }

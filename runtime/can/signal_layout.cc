@@ -44,6 +44,12 @@ Status validate_scaling(const SignalLayout& signal) {
 
 }  // namespace
 
+float physical_to_float32(double physical) {
+  if (physical > kFloat32Max) return HUGE_VALF;
+  if (physical < -kFloat32Max) return -HUGE_VALF;
+  return static_cast<float>(physical);
+}
+
 PhysicalSpan decoded_span(const SignalLayout& signal) {
   double raw_low = -1.0, raw_high = 1.0;  // float signals
   if (signal.value_type == static_cast<uint8_t>(ValueType::kInteger)) {

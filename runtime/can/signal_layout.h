@@ -53,6 +53,10 @@ constexpr uint32_t motorola_msb_position(uint32_t start_bit) {
 // physical values a bound signal carries must lie within +-kFloat32Max (docs/can-codec.md).
 constexpr double kFloat32Max = 3.4028234663852886e38;  // FLT_MAX
 
+// A decoded physical value as the policy's float32 input: beyond +-kFloat32Max an infinity of its
+// sign, where a plain cast would be undefined; the loop's input check refuses it like a NaN.
+float physical_to_float32(double physical);
+
 // The lowest and highest raw * factor + offset, computed in double as decoding computes it, over
 // the raw values the float32 rule covers: for integer signals every integer of the bit width; for
 // float signals the raw values -1 to 1 only, since a float raw value may itself be infinite, NaN

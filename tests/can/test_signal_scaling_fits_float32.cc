@@ -80,3 +80,14 @@ TEST_CASE("a float signal's scaling must keep raw values -1 to 1 inside float32"
   CHECK(code_of(make_signal(0, 64, kIntel, true, 1, 0, 0, 0, ValueType::kFloat64)) ==
         ErrorCode::kOk);
 }
+
+TEST_CASE("a decoded value beyond float32 reaches the policy as an infinity of its sign",
+          "[signal_layout]") {
+  // A float64 raw value of 1e300 passes the scaling rule (raw values -1 to 1) but not float32.
+  CHECK(physical_to_float32(1e300) == HUGE_VALF);
+  CHECK(physical_to_float32(-1e300) == -HUGE_VALF);
+  CHECK(physical_to_float32(kFloat32Max) == FLT_MAX);
+  CHECK(physical_to_float32(-kFloat32Max) == -FLT_MAX);
+  CHECK(physical_to_float32(1.5) == 1.5f);
+  CHECK(std::isnan(physical_to_float32(std::nan(""))));
+}
