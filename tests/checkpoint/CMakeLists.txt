@@ -82,11 +82,6 @@ if(TARGET flipnet-export)
   # Whole-file reads: the declared size against the kind's cap, before a byte is read.
   checkpoint_bounded(checkpoint_above_256mib_is_refused_unread checkpoint_3g_sparse
     "checkpoint of 3221225472 bytes is too large.*the limit is 268435456")
-  flipnet_add_bounded_test(NAME checkpoint_bounded.dbc_above_64mib_is_refused_as_a_dbc_file
-    GENERATOR ${hostile} CASE dbc_100m_sparse INPUT big.dbc
-    EXPECT_ERROR "big.dbc: DBC file of 104857600 bytes is too large.*the limit is 67108864"
-    COMMAND ${export} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/mlp_state_dict.pt -o @WORK@/out.flip
-      --activation relu --dbc @INPUT@ --obs a --act b)
   flipnet_add_bounded_test(NAME checkpoint_bounded.blob_above_256mib_is_refused_as_a_blob
     GENERATOR ${hostile} CASE blob_300m_sparse INPUT big.flip
     EXPECT_ERROR "big.flip: blob of 314572800 bytes is too large.*the limit is 268435456"

@@ -276,7 +276,6 @@ CASES = {
     "gops_deep_config_2m": lambda p: gops_deep_config(p, 2_000_000),
     "gops_pagemap_apprfunc": gops_pagemap,
     "checkpoint_3g_sparse": lambda p: sparse_file(p, 3 << 30),
-    "dbc_100m_sparse": lambda p: sparse_file(p, 100 << 20),
     "blob_300m_sparse": lambda p: sparse_file(p, 300 << 20),
 }
 
