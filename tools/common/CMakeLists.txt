@@ -1,6 +1,6 @@
 # Plumbing shared by the host tools: whole-file reads and safe output files, printable text for
 # error messages, and a small SVG writer.
-add_library(flipnet_tool_files STATIC file_io.cc file_bytes.cc)
+add_library(flipnet_tool_files STATIC file_io.cc file_bytes.cc streamed_output.cc temporary_file.cc)
 target_include_directories(flipnet_tool_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(flipnet_tool_files PRIVATE ${FLIPNET_WARNINGS})
 

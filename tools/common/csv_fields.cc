@@ -39,9 +39,25 @@ std::vector<std::string> split_fields(const std::string& line, Delimiter delimit
   return fields;
 }
 
+size_t count_fields(const std::string& line, Delimiter delimiter) {
+  size_t count = 0;
+  if (delimiter == Delimiter::kComma) {
+    for (char c : line) count += c == ',';
+    return count + 1;
+  }
+  for (size_t i = 0; i < line.size(); ++i)
+    count += !is_blank(line[i]) && (i == 0 || is_blank(line[i - 1]));
+  return count;
+}
+
 std::string listed(const std::vector<std::string>& fields) {
+  // A header of a model's worth of names is a few dozen; past that the count says enough.
+  constexpr size_t kMaxListed = 16;
   std::string out;
-  for (const std::string& field : fields) out += (out.empty() ? "" : ", ") + shown(field);
+  for (size_t i = 0; i < fields.size() && i < kMaxListed; ++i)
+    out += (out.empty() ? "" : ", ") + shown(fields[i]);
+  if (fields.size() > kMaxListed)
+    out += ", ... (" + std::to_string(fields.size() - kMaxListed) + " more)";
   return out;
 }
 

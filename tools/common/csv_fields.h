@@ -19,7 +19,10 @@ std::string trim_blanks(const std::string& text);
 std::vector<std::string> split_fields(const std::string& line, Delimiter delimiter,
                                       bool leading_empty_field);
 
-// "a, b, c": the fields as a message lists them, each shown().
+// How many fields split_fields(line, delimiter, false) returns, without making them.
+size_t count_fields(const std::string& line, Delimiter delimiter);
+
+// "a, b, c": the fields as a message lists them, each shown(), the first 16 only.
 std::string listed(const std::vector<std::string>& fields);
 
 // Control bytes, quotes, backslashes and bytes above 0x7E as \xNN, cut to 40 characters: a field

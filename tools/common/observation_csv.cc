@@ -66,8 +66,26 @@ std::string ObservationCsv::here() const {
 }
 
 bool ObservationCsv::read_line() {
-  if (!std::getline(in_, text_)) return false;
+  // std::getline would buffer a line of any length: this stops at the limit.
+  text_.clear();
+  const std::istream::sentry sentry(in_, true);
+  if (!sentry) return false;
+  std::streambuf& buffer = *in_.rdbuf();
+  constexpr auto kEnd = std::char_traits<char>::eof();
+  auto c = buffer.sbumpc();
+  if (c == kEnd) {
+    in_.setstate(std::ios::eofbit | std::ios::failbit);
+    return false;
+  }
   ++line_;
+  for (; c != kEnd && c != '\n'; c = buffer.sbumpc()) {
+    if (text_.size() == kMaxObservationLineBytes)
+      throw ToolError(here() + ": line length: more than " +
+                      std::to_string(kMaxObservationLineBytes) + " bytes; the limit is " +
+                      std::to_string(kMaxObservationLineBytes));
+    text_.push_back(std::char_traits<char>::to_char_type(c));
+  }
+  if (c == kEnd) in_.setstate(std::ios::eofbit);
   if (line_ == 1 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0) text_.erase(0, 3);
   if (!text_.empty() && text_.back() == '\r') text_.pop_back();
   if (text_.find('\r') != std::string::npos)
@@ -85,6 +103,11 @@ bool ObservationCsv::is_reset_marker(const std::string& comment) const {
 }
 
 void ObservationCsv::check_line(const std::string& content) const {
+  const size_t field_count = count_fields(content, delimiter_);
+  if (field_count > kMaxObservationFields)
+    throw ToolError(here() + ": field count: " + std::to_string(field_count) + "; the limit is " +
+                    std::to_string(kMaxObservationFields) +
+                    " (the runtime's widest observation and an index column)");
   if (content.find('"') != std::string::npos)
     throw ToolError(here() +
                     ": a '\"': quoted fields are not read; name the columns without ',' or '\"', "

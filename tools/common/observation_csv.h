@@ -13,6 +13,15 @@
 
 namespace flipnet::tools {
 
+// The runtime's widest observation is 65,536 values (runtime/model.cc); numpy's %.18e writes 26
+// characters a value at most, with its sign, pandas' repr fewer. 64 bytes a value leaves room for
+// the delimiter, padding and an index, so every real row fits many times over (a humanoid's 376
+// values take 10 KB); a longer line is refused before more of it is read.
+inline constexpr size_t kMaxObservationLineBytes = size_t{65536} * 64;  // 4 MiB
+// A value for each of the runtime's widest observation, and an index: without it, a line of
+// commas within the length limit would make 4 Mi empty fields, 32 bytes each.
+inline constexpr size_t kMaxObservationFields = 65536 + 1;
+
 struct ObservationCsvOptions {
   // kDetect: the first non-comment line is a header row when it holds names and no numbers, or
   // an empty first field and then names or 0, 1, ... (pandas' unnamed index and columns).
@@ -28,7 +37,8 @@ class ObservationCsv {
   ObservationCsv(std::istream& in, std::string name, size_t width,
                  ObservationCsvOptions options = {});
 
-  // Next row into `values` (width floats); false at the end. Throws ToolError on a bad line.
+  // Next row into `values` (width floats); false at the end. Throws ToolError on a bad line,
+  // and on a line beyond kMaxObservationLineBytes or kMaxObservationFields.
   bool next(std::vector<float>& values);
   size_t line_number() const { return line_; }
   // "# reset" lines between the row before and the row next() returned (after it returned

@@ -4,20 +4,18 @@
 // The layout read and the per-step compute time are summarised on stderr (docs/replay.md).
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <vector>
+#include <memory>
 
 #include "ports/linux/loaded_policy.h"
-#include "ports/linux/monotonic_clock.h"
 #include "tools/common/file_io.h"
-#include "tools/common/observation_csv.h"
 #include "tools/common/observation_csv_flags.h"
+#include "tools/common/streamed_output.h"
 #include "tools/common/tool_error.h"
 #include "tools/common/tool_main.h"
+#include "tools/replay/replay_stream.h"
 
 namespace {
 
@@ -32,17 +30,6 @@ struct Options {
   bool quiet = false;
   flipnet::tools::ObservationCsvFlags csv;
 };
-
-void write_resets(std::ostream& output, size_t count) {
-  for (size_t i = 0; i < count; ++i) output << "# reset\n";
-}
-
-double percentile(std::vector<double> sorted_values, double p) {
-  if (sorted_values.empty()) return 0.0;
-  std::sort(sorted_values.begin(), sorted_values.end());
-  const size_t index = static_cast<size_t>(p * static_cast<double>(sorted_values.size() - 1) + 0.5);
-  return sorted_values[std::min(index, sorted_values.size() - 1)];
-}
 
 int run(const Options& options) {
   flipnet::linux_port::LoadedPolicy loaded;
@@ -60,78 +47,30 @@ int run(const Options& options) {
     input = &input_file;
   }
 
-  // Actions go to a temporary file renamed at the end, so a failed run leaves no partial output.
-  // Anything but a regular file (a device such as /dev/null, a pipe) is written in place.
-  std::ofstream output_file;
-  std::string temporary;
+  // A regular file is written beside the output and moved into place at the end, so a failed or
+  // interrupted run leaves no partial output (streamed_output.h).
+  std::unique_ptr<flipnet::tools::StreamedOutput> output_file;
   if (options.output != "-") {
     flipnet::tools::check_outputs_free({{"--output", options.output}}, options.force,
                                        /*devices_allowed=*/true);
-    const auto kind = std::filesystem::status(options.output).type();
-    const bool regular = kind == std::filesystem::file_type::not_found ||
-                         kind == std::filesystem::file_type::regular;
-    temporary = regular ? options.output + ".partial" : "";
-    const std::string& target = regular ? temporary : options.output;
-    output_file.open(target, std::ios::trunc);
-    if (!output_file) throw ToolError(target + ": cannot open for writing");
+    output_file = std::make_unique<flipnet::tools::StreamedOutput>(options.output, options.force);
   }
-  std::ostream& output = options.output == "-" ? std::cout : output_file;
-
-  flipnet::tools::ObservationCsv rows(*input, input_name, model.obs_dim, options.csv.options());
-  std::vector<float> observation;
-  std::vector<float> action(model.action_dim);
-  std::vector<double> step_us;
-  size_t resets = 0;
-  char number[32];
-  try {
-    while (rows.next(observation)) {
-      if (rows.resets_before_row() > 0) {
-        loaded.policy().reset();
-        write_resets(output, rows.resets_before_row());
-        resets += rows.resets_before_row();
-      }
-      const int64_t start = flipnet::linux_port::monotonic_ns();
-      const flipnet::Status status = loaded.policy().step({observation.data(), observation.size()},
-                                                          {action.data(), action.size()});
-      const int64_t stop = flipnet::linux_port::monotonic_ns();
-      if (!status.ok()) {
-        char reason[160];
-        throw ToolError(input_name + ":" + std::to_string(rows.line_number()) + ": " +
-                        flipnet::format_status(status, reason, sizeof reason));
-      }
-      step_us.push_back(static_cast<double>(stop - start) / 1000.0);
-      for (uint32_t i = 0; i < model.action_dim; ++i) {
-        std::snprintf(number, sizeof number, "%.9g", static_cast<double>(action[i]));
-        if (i > 0) output << ',';
-        output << number;
-      }
-      output << '\n';
-    }
-    if (step_us.empty()) throw ToolError(input_name + ": no observation rows");
-    write_resets(output, rows.resets_before_row());
-    resets += rows.resets_before_row();
-    output.flush();
-    if (!output) throw ToolError(options.output + ": write failed");
-  } catch (...) {
-    if (!temporary.empty()) {
-      output_file.close();
-      std::filesystem::remove(temporary);
-    }
-    throw;
-  }
-  if (!temporary.empty()) {
-    output_file.close();
-    std::filesystem::rename(temporary, options.output);
-  }
+  std::ostream& output = output_file ? output_file->stream() : std::cout;
+  const std::string output_name = options.output == "-" ? "stdout" : options.output;
+  const flipnet::tools::ReplayResult result = flipnet::tools::replay_observations(
+      loaded, *input, input_name, options.csv.options(), output, output_name);
+  if (output_file) output_file->commit();
   if (!options.quiet) {
+    const size_t resets = result.resets;
     const std::string reset_count =
         resets > 0 ? ", " + std::to_string(resets) + " reset" + (resets == 1 ? "" : "s") : "";
+    const flipnet::tools::StepTimes& times = result.step_times;
     std::fprintf(stderr,
                  "flipnet-replay: %s: %s; %zu steps%s; obs_dim %u, action_dim %u, arena %zu "
                  "bytes; step time median %.2f us, p99 %.2f us, max %.2f us\n",
-                 input_name.c_str(), rows.layout().c_str(), step_us.size(), reset_count.c_str(),
-                 model.obs_dim, model.action_dim, loaded.arena_size(), percentile(step_us, 0.5),
-                 percentile(step_us, 0.99), percentile(step_us, 1.0));
+                 input_name.c_str(), result.layout.c_str(), times.count(), reset_count.c_str(),
+                 model.obs_dim, model.action_dim, loaded.arena_size(), times.percentile_us(0.5),
+                 times.percentile_us(0.99), times.max_us());
   }
   return 0;
 }
