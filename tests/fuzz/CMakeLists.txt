@@ -66,6 +66,36 @@ flipnet_fuzz_seeds(observation-csv ${PROJECT_SOURCE_DIR}/models/*observations.cs
                    ${PROJECT_SOURCE_DIR}/tests/golden/cases/*observations.csv
                    ${PROJECT_SOURCE_DIR}/tests/replay/fixtures/*)
 flipnet_fuzz_seeds(can-frame ${fuzz_sources}/seeds/can-frame/*)
+# The whole exporter reads what torch-zip and safetensors read.
+flipnet_fuzz_seeds(export-pipeline ${torch_zips}
+                   ${PROJECT_SOURCE_DIR}/tests/checkpoint/fixtures/*.safetensors)
+# The replay command line: a shipped blob, "@" (the flags byte: none) and observations it reads,
+# its own recorded stream and, for the 2-input double integrator, every numpy and pandas file.
+set(replay_dir ${fuzz_seed_root}/replay-cli)
+file(REMOVE_RECURSE ${replay_dir})
+file(MAKE_DIRECTORY ${replay_dir})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no-flags "@")
+file(GLOB replay_fixtures ${PROJECT_SOURCE_DIR}/tests/replay/fixtures/*)
+set(replay_pairs)
+foreach(task double-integrator lane-keeping)
+  foreach(arch flipnet mlp)
+    list(APPEND replay_pairs
+         "models/${task}/${arch}.flip|${PROJECT_SOURCE_DIR}/models/${task}/${arch}-observations.csv")
+  endforeach()
+endforeach()
+foreach(csv ${replay_fixtures})
+  list(APPEND replay_pairs "models/double-integrator/flipnet.flip|${csv}")
+endforeach()
+foreach(pair ${replay_pairs})
+  string(REPLACE "|" ";" pair "${pair}")
+  list(GET pair 0 blob)
+  list(GET pair 1 csv)
+  get_filename_component(csv_name ${csv} NAME)
+  string(REGEX REPLACE "[/.]" "_" name "${blob}-${csv_name}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E cat ${PROJECT_SOURCE_DIR}/${blob}
+                          ${CMAKE_CURRENT_BINARY_DIR}/no-flags ${csv}
+                  OUTPUT_FILE ${replay_dir}/${name} COMMAND_ERROR_IS_FATAL ANY)
+endforeach()
 # The unpickler's seeds are the data.pkl streams inside the torch zips (CMake reads zips;
 # a fixture with a bad CRC only warns).
 set(pickle_dir ${fuzz_seed_root}/unpickler)
@@ -91,9 +121,17 @@ file(REMOVE_RECURSE ${CMAKE_CURRENT_BINARY_DIR}/unzipped)
 add_library(flipnet_fuzz_support STATIC property_failed.cc)
 target_include_directories(flipnet_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 
-# flipnet_fuzz_target(NAME SOURCES ... LIBRARIES ...)
+# flipnet_fuzz_target(NAME SOURCES ... LIBRARIES ... [RSS_LIMIT_MB n] [TIMEOUT seconds])
+# RSS_LIMIT_MB (default 2048) is also libFuzzer's limit on one allocation; TIMEOUT (default 10)
+# is per input.
 function(flipnet_fuzz_target name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(arg "" "RSS_LIMIT_MB;TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
+  if(NOT DEFINED arg_RSS_LIMIT_MB)
+    set(arg_RSS_LIMIT_MB 2048)
+  endif()
+  if(NOT DEFINED arg_TIMEOUT)
+    set(arg_TIMEOUT 10)
+  endif()
   set(regressions ${fuzz_sources}/regressions/${name})  # each holds at least the empty input
   set(seeds ${fuzz_seed_root}/${name})
   if(name MATCHES "^blob" AND TARGET fuzz_exported_blobs)
@@ -107,7 +145,8 @@ function(flipnet_fuzz_target name)
     file(MAKE_DIRECTORY ${corpus} ${CMAKE_CURRENT_BINARY_DIR}/findings)
     # New inputs go to corpus/ (the first folder); seeds and regressions are only read.
     add_test(NAME fuzz.${name}_runs_${FLIPNET_FUZZ_SECONDS}s_without_a_finding
-      COMMAND ${exe} -max_total_time=${FLIPNET_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+      COMMAND ${exe} -max_total_time=${FLIPNET_FUZZ_SECONDS} -timeout=${arg_TIMEOUT}
+              -rss_limit_mb=${arg_RSS_LIMIT_MB}
               -print_final_stats=1
               -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/findings/${name}-
               ${corpus} ${seeds} ${regressions})
@@ -145,3 +184,12 @@ flipnet_fuzz_target(gops-config SOURCES gops_config_fuzzer.cc LIBRARIES flipnet_
 flipnet_fuzz_target(dbc SOURCES dbc_fuzzer.cc LIBRARIES flipnet_dbc)
 flipnet_fuzz_target(observation-csv SOURCES observation_csv_fuzzer.cc
                     LIBRARIES flipnet_observation_csv)
+# The two whole-program targets run under the budget every hostile input must keep
+# (docs/fuzzing.md): a tool gets 1 GiB and 20 s for any input; a fuzz input is at most 128 KiB,
+# so 512 MB (ASan's shadow and quarantine included) and 10 s (ASan's slowdown included) leave a
+# legitimate input of that size far inside, and catch the classes of issue 17: work or memory the
+# input declares but does not pay for, and scans quadratic in the input.
+flipnet_fuzz_target(export-pipeline SOURCES export_pipeline_fuzzer.cc LIBRARIES flipnet_export
+                    RSS_LIMIT_MB 512 TIMEOUT 10)
+flipnet_fuzz_target(replay-cli SOURCES replay_cli_fuzzer.cc LIBRARIES flipnet_replay
+                    RSS_LIMIT_MB 512 TIMEOUT 10)
