@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tools/common/file_io.h"
 #include "tools/common/streamed_output.h"
@@ -106,6 +108,22 @@ TEST_CASE("a temporary file is new, beside the output, and gone unless committed
     a.write("abc", 3);
   }
   CHECK(names_in(dir).empty());
+}
+
+TEST_CASE("a ninth temporary file open at once is refused and leaves no file", "[file_io]") {
+  const fs::path dir = fresh_folder("many");
+  {
+    std::vector<std::unique_ptr<TemporaryFile>> open;
+    for (int i = 0; i < 8; ++i)
+      open.push_back(std::make_unique<TemporaryFile>((dir / ("out" + std::to_string(i))).string()));
+    CHECK_THROWS_WITH(TemporaryFile((dir / "ninth").string()),
+                      Catch::Matchers::Contains(
+                          "ninth: temporary files open at once: more than 8; the limit is 8"));
+    CHECK(names_in(dir).size() == 8);
+  }
+  CHECK(names_in(dir).empty());
+  TemporaryFile again((dir / "again").string());  // the slots are free again
+  CHECK(names_in(dir).size() == 1);
 }
 
 TEST_CASE("write_file_atomically replaces an output only with force and leaves nothing else",

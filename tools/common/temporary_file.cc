@@ -81,6 +81,7 @@ int save_path(const char* path) {
       if (!g_replaced[i]) continue;
       struct sigaction action {};
       action.sa_handler = remove_live_temporaries;
+      action.sa_flags = SA_RESTART;  // a program handler chained to returns to its reads
       sigemptyset(&action.sa_mask);
       for (int s : kCleanupSignals) sigaddset(&action.sa_mask, s);
       ::sigaction(kCleanupSignals[i], &action, nullptr);
@@ -136,8 +137,9 @@ TemporaryFile::TemporaryFile(const std::string& output) : output_(output) {
   if (slot_ < 0) {
     ::close(fd_);
     ::unlink(path_.c_str());
-    throw ToolError(output + ": more temporary files at once than the " +
-                    std::to_string(kMaxLiveTemporaries) + " a tool may keep");
+    throw ToolError(output + ": temporary files open at once: more than " +
+                    std::to_string(kMaxLiveTemporaries) + "; the limit is " +
+                    std::to_string(kMaxLiveTemporaries));
   }
 }
 
