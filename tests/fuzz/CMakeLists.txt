@@ -155,7 +155,8 @@ function(flipnet_fuzz_target name)
     add_dependencies(fuzz ${exe})
   else()
     set(exe fuzz-replay-${name})
-    list(FILTER arg_SOURCES EXCLUDE REGEX "_mutator\\.cc$")  # libFuzzer's hook, not replay's
+    # libFuzzer's hooks and what calls LLVMFuzzerMutate: not replay's
+    list(FILTER arg_SOURCES EXCLUDE REGEX "_(mutator|mutation)\\.cc$")
     add_executable(${exe} ${arg_SOURCES} replay_main.cc)
     add_test(NAME fuzz.${name}_seeds_and_regressions_run_clean
       COMMAND ${exe} ${seeds} ${regressions})
@@ -174,6 +175,7 @@ if(FLIPNET_FUZZ)
 endif()
 flipnet_fuzz_target(blob SOURCES blob_fuzzer.cc LIBRARIES flipnet::can)
 flipnet_fuzz_target(blob-structured SOURCES blob_fuzzer.cc blob_structure_mutator.cc
+                    blob_structure_mutation.cc
                     LIBRARIES flipnet::can)
 flipnet_fuzz_target(can-frame SOURCES can_frame_fuzzer.cc LIBRARIES flipnet::can
   DEFINITIONS FLIPNET_FUZZ_BINDING_BLOB="${PROJECT_SOURCE_DIR}/models/lane-keeping/flipnet.flip")
@@ -191,5 +193,6 @@ flipnet_fuzz_target(observation-csv SOURCES observation_csv_fuzzer.cc
 # input declares but does not pay for, and scans quadratic in the input.
 flipnet_fuzz_target(export-pipeline SOURCES export_pipeline_fuzzer.cc LIBRARIES flipnet_export
                     RSS_LIMIT_MB 512 TIMEOUT 10)
-flipnet_fuzz_target(replay-cli SOURCES replay_cli_fuzzer.cc LIBRARIES flipnet_replay
+flipnet_fuzz_target(replay-cli SOURCES replay_cli_fuzzer.cc replay_cli_mutator.cc
+                    blob_structure_mutation.cc LIBRARIES flipnet_replay
                     RSS_LIMIT_MB 512 TIMEOUT 10)
