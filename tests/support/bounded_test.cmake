@@ -8,6 +8,11 @@
 # and the test's own folder. A sanitizer build checks peak resident size instead of capping the
 # address space (ASan reserves terabytes of it) and allows 5 times the seconds.
 function(flipnet_add_bounded_test)
+  # A cross build runs its programs under an emulator, whose own address space the cap would
+  # count; the host build holds the limits for the same code.
+  if(CMAKE_CROSSCOMPILING)
+    return()
+  endif()
   cmake_parse_arguments(PARSE_ARGV 0 arg "EXPECT_SUCCESS"
     "NAME;GENERATOR;CASE;INPUT;EXPECT_ERROR;SECONDS;MEMORY_MIB" "OUTPUTS;COMMAND")
   if(NOT DEFINED arg_SECONDS)
